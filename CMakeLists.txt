@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.18)
+project(hertz VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(HERTZ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+add_compile_options(-Wall -Wextra -Wshadow -Wno-unused-parameter)
+if(HERTZ_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
+pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+
+# SUNDIALS (Debian 12: 6.4.1; 7.x adds sundials_core) and SuiteSparse KLU, by library name.
+set(HERTZ_SUNDIALS_LIBS)
+foreach(lib cvode ida nvecserial sunlinsolklu sunlinsoldense sunmatrixsparse sunmatrixdense)
+  find_library(SUNDIALS_${lib}_LIBRARY sundials_${lib} REQUIRED)
+  list(APPEND HERTZ_SUNDIALS_LIBS ${SUNDIALS_${lib}_LIBRARY})
+endforeach()
+find_library(SUNDIALS_core_LIBRARY sundials_core)
+if(SUNDIALS_core_LIBRARY)
+  list(APPEND HERTZ_SUNDIALS_LIBS ${SUNDIALS_core_LIBRARY})
+endif()
+find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h REQUIRED)
+find_library(KLU_LIBRARY klu REQUIRED)
+find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
+
+# --- the engine library: engine + built-in elements -----------------------------------------
+file(GLOB HERTZ_ENGINE_SOURCES CONFIGURE_DEPENDS engine/*.c)
+list(FILTER HERTZ_ENGINE_SOURCES EXCLUDE REGEX ".*/cli[^/]*\\.c$")
+file(GLOB HERTZ_ELEMENT_SOURCES CONFIGURE_DEPENDS elements/*.c)
+add_library(hertz_core STATIC ${HERTZ_ENGINE_SOURCES} ${HERTZ_ELEMENT_SOURCES})
+set_target_properties(hertz_core PROPERTIES POSITION_INDEPENDENT_CODE ON OUTPUT_NAME hertz)
+target_include_directories(hertz_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                           PRIVATE ${KLU_INCLUDE_DIR})
+target_compile_definitions(hertz_core PRIVATE _DEFAULT_SOURCE)
+target_include_directories(hertz_core PRIVATE ${SUNDIALS_INCLUDE_DIR})
+target_link_libraries(hertz_core PUBLIC ${HERTZ_SUNDIALS_LIBS} ${KLU_LIBRARY} PkgConfig::LUA
+                      PkgConfig::YAML m)
+
+# --- the command-line tool --------------------------------------------------------------------
+file(GLOB HERTZ_CLI_SOURCES CONFIGURE_DEPENDS engine/cli*.c)
+add_executable(hertz ${HERTZ_CLI_SOURCES})
+target_compile_definitions(hertz PRIVATE _DEFAULT_SOURCE)
+target_link_libraries(hertz PRIVATE hertz_core)
+
+# --- tests --------------------------------------------------------------------------------------
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,28 @@
+# hertz — the two commands: `make run` (the reference job) and `make test` (the suite).
+# Each installs missing Debian packages, configures and builds as needed.
+BUILD ?= build
+ASAN_BUILD ?= build-asan
+
+.PHONY: all build run test test-asan check-example clean format
+
+all: build
+
+build:
+	@scripts/setup.sh $(BUILD)
+
+run: build
+	@scripts/run_reference.sh $(BUILD)
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j2
+
+# The same suite under AddressSanitizer + UndefinedBehaviorSanitizer (CI runs both).
+test-asan:
+	@scripts/setup.sh $(ASAN_BUILD) -DHERTZ_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug
+	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1 ctest --output-on-failure -j2
+
+format:
+	clang-format -i engine/*.c engine/*.h elements/*.c elements/*.h include/*.h tests/*.c tests/*.h
+
+clean:
+	rm -rf $(BUILD) $(ASAN_BUILD)

@@ -1,0 +1,35 @@
+/*
+ * shaft.c — torsional shaft: a linear spring-damper between two rotations (or a rotation and
+ * ground).  T = k (theta_a - theta_b) + c (omega_a - omega_b).  physics.md 1 (Kf1/Cf1, Kf2/Cf2).
+ */
+#include <math.h>
+
+#include "linear_coupling.h"
+
+static const hze_param params[HZ_LC_NPARAM] = {
+    [HZ_LC_A] = {"a", HZE_DOF, "", 0, 0, 0, HZE_REQUIRED, NULL, "first DOF (a rotation)"},
+    [HZ_LC_B] = {"b", HZE_DOF, "", 0, 0, 0, HZE_MAY_BE_GROUND, NULL,
+                 "second DOF, or \"ground\" (default)"},
+    [HZ_LC_K] = {"k", HZE_REAL, "N*m/rad", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL,
+                 "torsional stiffness"},
+    [HZ_LC_C] = {"c", HZE_REAL, "N*m*s/rad", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
+                 "torsional damping"},
+};
+
+static int declare(hze_build* b, void** impl) {
+  return hz_linear_coupling_declare(b, impl, HZE_ANGLE, "torque", "N*m", "rad");
+}
+
+const hze_type hze_shaft_type = {
+    .abi_version = HZE_ABI_VERSION,
+    .name = "shaft",
+    .doc = "Torsional spring-damper between two rotational DOFs or a rotation and ground.",
+    .params = params,
+    .nparam = HZ_LC_NPARAM,
+    .declare = declare,
+    .destroy = hz_linear_coupling_destroy,
+    .forces = hz_linear_coupling_forces,
+    .jacobian = hz_linear_coupling_jacobian,
+    .outputs = hz_linear_coupling_outputs,
+    .energy = hz_linear_coupling_energy,
+};

@@ -1,0 +1,31 @@
+/*
+ * cli.h — what the `hertz` subcommands share: loading a model with --set overrides, number
+ * parsing, and one-line error reporting.
+ */
+#ifndef HZ_CLI_H
+#define HZ_CLI_H
+
+#include "hertz.h"
+
+#define HZ_CLI_MAX_SETS 256
+
+typedef struct hz_cli_model {
+  const char* path;
+  hz_override sets[HZ_CLI_MAX_SETS];
+  int nset;
+  hz_model* model;
+  hz_data* data;
+} hz_cli_model;
+
+int hz_cli_fail(const hz_error* err);
+int hz_cli_usage_error(const char* cmd, const char* fmt, const char* arg);
+int hz_cli_number(const char* cmd, const char* flag, const char* s, double* out);
+int hz_cli_add_set(hz_cli_model* cm, const char* cmd, char* arg);
+int hz_cli_model_flag(hz_cli_model* cm, const char* cmd, int argc, char** argv, int* i);
+int hz_cli_load(hz_cli_model* cm, const char* cmd, hz_error* err);
+void hz_cli_unload(hz_cli_model* cm);
+
+/* Commands added by later files (cli_*.c) register here. */
+#define HZ_CLI_EXTRA_COMMANDS {NULL, NULL}
+
+#endif

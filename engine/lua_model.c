@@ -1,0 +1,755 @@
+/*
+ * lua_model.c — runs a model file in a sandboxed Lua 5.4 state and builds its spec.
+ *
+ * Model files are code from strangers.  The state gets only the base, string, table, math and
+ * utf8 libraries, without dofile/loadfile/collectgarbage, and `load` restricted to text chunks;
+ * no io, os, debug or package.  `require` loads Lua modules from the model tree's lib/ folder
+ * only (names of letters, digits and '_' separated by '.').  Memory is bounded by the allocator
+ * and running time by an instruction-count hook.  Lua runs here, at build time, and never again.
+ *
+ * The DSL: model "name"; param{...}; simulation{...}; channel{...}; initial{...}; one
+ * constructor per element type (spring{...}); unit helpers rpm, mm, um, deg.  Every constructor
+ * checks its keys against the element's parameter table and reports the caller's file:line.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include <lauxlib.h>
+#include <lua.h>
+#include <lualib.h>
+
+#include "internal.h"
+
+#define HZ_LUA_MEMORY_LIMIT (256u << 20)  /* bytes */
+#define HZ_LUA_INSTRUCTION_LIMIT 500000000L /* VM instructions */
+#define HZ_LUA_HOOK_EVERY 10000
+
+typedef struct loader {
+  hz_spec* spec;
+  const hz_override* sets;
+  int nset;
+  int* used;       /* (nset) */
+  char root[4096]; /* the model tree: require() resolves <root>/lib/<name>.lua */
+  size_t mem, mem_limit;
+  long instructions;
+  int auto_id;
+} loader;
+
+static const char* LOADER_KEY = "hertz.loader";
+static const char* HANDLE_MT = "hertz.element";
+
+static loader* get_loader(lua_State* L) {
+  lua_getfield(L, LUA_REGISTRYINDEX, LOADER_KEY);
+  loader* ld = lua_touserdata(L, -1);
+  lua_pop(L, 1);
+  return ld;
+}
+
+static void* bounded_alloc(void* ud, void* ptr, size_t osize, size_t nsize) {
+  loader* ld = ud;
+  size_t old = ptr ? osize : 0;
+  if (nsize == 0) {
+    free(ptr);
+    ld->mem -= old;
+    return NULL;
+  }
+  if (nsize > old && ld->mem + (nsize - old) > ld->mem_limit) return NULL;
+  void* p = realloc(ptr, nsize);
+  if (p) ld->mem = ld->mem - old + nsize;
+  return p;
+}
+
+static void count_hook(lua_State* L, lua_Debug* ar) {
+  (void)ar;
+  loader* ld = get_loader(L);
+  ld->instructions += HZ_LUA_HOOK_EVERY;
+  if (ld->instructions > HZ_LUA_INSTRUCTION_LIMIT)
+    luaL_error(L, "instruction limit exceeded (%d million): an endless loop in the model?",
+               (int)(HZ_LUA_INSTRUCTION_LIMIT / 1000000));
+}
+
+/* "file:line" of the Lua code that called the running C function */
+static char* caller_src(lua_State* L) {
+  luaL_where(L, 1);
+  const char* w = lua_tostring(L, -1);
+  char* s = hzu_strdup(w && *w ? w : "?: ");
+  lua_pop(L, 1);
+  size_t n = strlen(s);
+  while (n && (s[n - 1] == ' ' || s[n - 1] == ':')) s[--n] = 0;
+  return s;
+}
+
+/* ---- unit helpers ---------------------------------------------------------------------- */
+
+static int u_rpm(lua_State* L) { lua_pushnumber(L, luaL_checknumber(L, 1) * 2.0 * M_PI / 60.0); return 1; }
+static int u_mm(lua_State* L) { lua_pushnumber(L, luaL_checknumber(L, 1) * 1e-3); return 1; }
+static int u_um(lua_State* L) { lua_pushnumber(L, luaL_checknumber(L, 1) * 1e-6); return 1; }
+static int u_deg(lua_State* L) { lua_pushnumber(L, luaL_checknumber(L, 1) * M_PI / 180.0); return 1; }
+static int u_to_rpm(lua_State* L) { lua_pushnumber(L, luaL_checknumber(L, 1) * 60.0 / (2.0 * M_PI)); return 1; }
+
+/* ---- model, simulation ----------------------------------------------------------------- */
+
+static int l_model(lua_State* L) {
+  loader* ld = get_loader(L);
+  const char* name;
+  if (lua_istable(L, 1)) {
+    lua_getfield(L, 1, "name");
+    name = luaL_checkstring(L, -1);
+  } else {
+    name = luaL_checkstring(L, 1);
+  }
+  free(ld->spec->name);
+  ld->spec->name = hzu_strdup(name);
+  return 0;
+}
+
+static double opt_field_number(lua_State* L, int t, const char* k, double def) {
+  lua_getfield(L, t, k);
+  double v = def;
+  if (!lua_isnil(L, -1)) {
+    if (lua_type(L, -1) != LUA_TNUMBER) luaL_error(L, "'%s' must be a number", k);
+    v = lua_tonumber(L, -1);
+  }
+  lua_pop(L, 1);
+  return v;
+}
+
+static void check_keys(lua_State* L, int t, const char* what, const char* const* keys) {
+  lua_pushnil(L);
+  while (lua_next(L, t)) {
+    lua_pop(L, 1);
+    if (lua_type(L, -1) != LUA_TSTRING) luaL_error(L, "%s: keys must be names", what);
+    const char* k = lua_tostring(L, -1);
+    int ok = 0;
+    for (int i = 0; keys[i]; i++) ok |= strcmp(keys[i], k) == 0;
+    if (!ok) {
+      char known[256] = "";
+      for (int i = 0; keys[i]; i++) {
+        if (i) strcat(known, ", ");
+        strncat(known, keys[i], sizeof known - strlen(known) - 3);
+      }
+      luaL_error(L, "%s: unknown key '%s' (known: %s)", what, k, known);
+    }
+  }
+}
+
+static int l_simulation(lua_State* L) {
+  static const char* keys[] = {"t_end", "settle", "fs", NULL};
+  luaL_checktype(L, 1, LUA_TTABLE);
+  check_keys(L, 1, "simulation", keys);
+  hz_spec* s = get_loader(L)->spec;
+  s->t_end = opt_field_number(L, 1, "t_end", s->t_end);
+  s->settle = opt_field_number(L, 1, "settle", s->settle);
+  s->fs = opt_field_number(L, 1, "fs", s->fs);
+  if (s->settle < 0 || (s->t_end != 0 && s->t_end <= 0) || (s->fs != 0 && s->fs <= 0))
+    luaL_error(L, "simulation: t_end and fs must be > 0 and settle >= 0");
+  return 0;
+}
+
+/* ---- param{} ----------------------------------------------------------------------------- */
+
+static int parse_bool(const char* s, int* out) {
+  static const char* yes[] = {"true", "1", "yes", "on"};
+  static const char* no[] = {"false", "0", "no", "off"};
+  for (int i = 0; i < 4; i++) {
+    if (strcmp(s, yes[i]) == 0) return *out = 1, 0;
+    if (strcmp(s, no[i]) == 0) return *out = 0, 0;
+  }
+  return -1;
+}
+
+static int l_param(lua_State* L) {
+  static const char* keys[] = {"name", "default", "unit", "doc", "min", "max", "choices", NULL};
+  loader* ld = get_loader(L);
+  hz_spec* s = ld->spec;
+  luaL_checktype(L, 1, LUA_TTABLE);
+  check_keys(L, 1, "param", keys);
+  lua_getfield(L, 1, "name");
+  const char* name = lua_tostring(L, -1);
+  if (!name || !*name) luaL_error(L, "param: 'name' (a string) is required");
+  for (int i = 0; i < s->nparam; i++)
+    if (strcmp(s->param[i].name, name) == 0) luaL_error(L, "param '%s' is declared twice", name);
+  lua_getfield(L, 1, "default");
+  int dt = lua_type(L, -1);
+  if (dt != LUA_TNUMBER && dt != LUA_TSTRING && dt != LUA_TBOOLEAN)
+    luaL_error(L, "param '%s': 'default' must be a number, a string or a boolean", name);
+  lua_getfield(L, 1, "unit");
+  lua_getfield(L, 1, "doc");
+  lua_getfield(L, 1, "choices");
+  const char* unit = luaL_optstring(L, -3, "");
+  const char* doc = luaL_optstring(L, -2, "");
+  char choices[512] = "";
+  if (lua_istable(L, -1)) {
+    lua_Integer n = luaL_len(L, -1);
+    for (lua_Integer i = 1; i <= n; i++) {
+      lua_geti(L, -1, i);
+      const char* c = lua_tostring(L, -1);
+      if (!c) luaL_error(L, "param '%s': choices must be strings", name);
+      if (i > 1) strncat(choices, "|", sizeof choices - strlen(choices) - 1);
+      strncat(choices, c, sizeof choices - strlen(choices) - 1);
+      lua_pop(L, 1);
+    }
+  } else if (!lua_isnil(L, -1)) {
+    luaL_error(L, "param '%s': 'choices' must be a list of strings", name);
+  }
+  double mn = opt_field_number(L, 1, "min", -HUGE_VAL), mx = opt_field_number(L, 1, "max", HUGE_VAL);
+
+  const char* given = NULL;
+  for (int i = 0; i < ld->nset; i++)
+    if (strcmp(ld->sets[i].name, name) == 0) {
+      given = ld->sets[i].value;
+      ld->used[i] = 1;
+    }
+  hz_model_param p;
+  memset(&p, 0, sizeof p);
+  p.min = mn;
+  p.max = mx;
+  p.overridden = given != NULL;
+  lua_getfield(L, 1, "default");
+  if (dt == LUA_TNUMBER) {
+    double v = lua_tonumber(L, -1);
+    p.type = HZ_PARAM_NUMBER;
+    char nb[40];
+    p.fallback = hzu_strdup(hzu_fmt_double(v, nb, sizeof nb));
+    if (given) {
+      char* end = NULL;
+      errno = 0;
+      v = strtod(given, &end);
+      if (end == given || *end || errno == ERANGE || !isfinite(v))
+        luaL_error(L, "param '%s' expects a number%s%s, got '%s'", name, *unit ? " in " : "",
+                   unit, given);
+    }
+    if (v < mn || v > mx)
+      luaL_error(L, "param '%s' = %g is out of range [%g, %g]%s%s", name, v, mn, mx,
+                 *unit ? " " : "", unit);
+    p.value = hzu_strdup(hzu_fmt_double(v, nb, sizeof nb));
+    lua_pushnumber(L, v);
+  } else if (dt == LUA_TBOOLEAN) {
+    int v = lua_toboolean(L, -1);
+    p.type = HZ_PARAM_BOOL;
+    p.fallback = hzu_strdup(v ? "true" : "false");
+    if (given && parse_bool(given, &v))
+      luaL_error(L, "param '%s' expects true or false, got '%s'", name, given);
+    p.value = hzu_strdup(v ? "true" : "false");
+    lua_pushboolean(L, v);
+  } else {
+    const char* v = lua_tostring(L, -1);
+    p.type = HZ_PARAM_STRING;
+    p.fallback = hzu_strdup(v);
+    if (given) v = given;
+    if (*choices && hzu_choice_index(choices, v) < 0)
+      luaL_error(L, "param '%s' must be one of %s, got '%s'", name, choices, v);
+    p.value = hzu_strdup(v);
+    lua_pushstring(L, v);
+  }
+  p.name = hzu_strdup(name);
+  p.unit = hzu_strdup(unit);
+  p.doc = hzu_strdup(doc);
+  p.choices = *choices ? hzu_strdup(choices) : NULL;
+  if (hzu_reserve(&s->param, &s->capparam, s->nparam + 1, sizeof *s->param))
+    luaL_error(L, "out of memory");
+  s->param[s->nparam++] = p;
+  return 1;
+}
+
+/* ---- element handles ----------------------------------------------------------------------- */
+
+/* h.name is the element's name; any other key k gives the DOF name "<name>.k" */
+static int handle_index(lua_State* L) {
+  const char* k = luaL_checkstring(L, 2);
+  lua_getfield(L, 1, "__name");
+  if (strcmp(k, "name") == 0) return 1;
+  lua_pushfstring(L, "%s.%s", lua_tostring(L, -1), k);
+  return 1;
+}
+
+static int handle_tostring(lua_State* L) {
+  lua_getfield(L, 1, "__name");
+  return 1;
+}
+
+/* A DOF/body/element reference: a string, or a handle.  NULL if neither. */
+static const char* ref_string(lua_State* L, int idx) {
+  if (lua_type(L, idx) == LUA_TSTRING) return lua_tostring(L, idx);
+  if (lua_istable(L, idx) && lua_getmetatable(L, idx)) {
+    luaL_getmetatable(L, HANDLE_MT);
+    int is = lua_rawequal(L, -1, -2);
+    lua_pop(L, 2);
+    if (is) {
+      lua_getfield(L, idx, "__name");
+      const char* s = lua_tostring(L, -1);
+      lua_pop(L, 1);
+      return s;
+    }
+  }
+  return NULL;
+}
+
+static void push_handle(lua_State* L, const char* name, const char* type) {
+  lua_newtable(L);
+  lua_pushstring(L, name);
+  lua_setfield(L, -2, "__name");
+  lua_pushstring(L, type);
+  lua_setfield(L, -2, "__type");
+  luaL_setmetatable(L, HANDLE_MT);
+}
+
+/* ---- element constructors ------------------------------------------------------------------ */
+
+static int valid_name(const char* s) {
+  if (!*s) return 0;
+  for (; *s; s++)
+    if (!(*s == '_' || *s == '-' || (*s >= '0' && *s <= '9') || (*s >= 'a' && *s <= 'z') ||
+          (*s >= 'A' && *s <= 'Z')))
+      return 0;
+  return 1;
+}
+
+static void set_value(lua_State* L, hz_spec_elem* e, int k, const char* ename) {
+  const hze_param* p = &e->type->params[k];
+  hz_value* v = &e->val[k];
+  int t = lua_type(L, -1);
+  hz_error err = {0};
+#define BAD(what)                                                                              \
+  luaL_error(L, "element '%s' (%s): parameter '%s' must be %s, got %s", ename, e->type->name, \
+             p->name, what, luaL_typename(L, -1))
+  switch (p->kind) {
+    case HZE_REAL:
+    case HZE_INT:
+      if (t != LUA_TNUMBER) BAD(p->kind == HZE_INT ? "an integer" : "a number");
+      if (hz_spec_set_real(e, k, lua_tonumber(L, -1), &err))
+        luaL_error(L, "element '%s' (%s): parameter '%s' %s", ename, e->type->name, p->name,
+                   err.msg);
+      return;
+    case HZE_BOOL:
+      if (t != LUA_TBOOLEAN) BAD("true or false");
+      v->num = lua_toboolean(L, -1);
+      break;
+    case HZE_ENUM: {
+      if (t != LUA_TSTRING) BAD("a string");
+      int i = hzu_choice_index(p->choices, lua_tostring(L, -1));
+      if (i < 0)
+        luaL_error(L, "element '%s' (%s): parameter '%s' must be one of %s, got '%s'", ename,
+                   e->type->name, p->name, p->choices, lua_tostring(L, -1));
+      v->num = i;
+      break;
+    }
+    case HZE_DOF:
+    case HZE_BODY: {
+      const char* s = ref_string(L, -1);
+      if (!s) BAD(p->kind == HZE_DOF ? "a DOF name" : "a body name or handle");
+      free(v->str);
+      v->str = hzu_strdup(s);
+      break;
+    }
+    case HZE_REALS: {
+      if (t == LUA_TNUMBER) {
+        lua_newtable(L);
+        lua_pushvalue(L, -2);
+        lua_rawseti(L, -2, 1);
+        lua_replace(L, -2);
+      } else if (t != LUA_TTABLE) {
+        BAD("a list of numbers");
+      }
+      int n = (int)luaL_len(L, -1);
+      free(v->arr);
+      v->arr = calloc((size_t)(n ? n : 1), sizeof *v->arr);
+      v->n = n;
+      for (int i = 0; i < n; i++) {
+        lua_geti(L, -1, i + 1);
+        if (lua_type(L, -1) != LUA_TNUMBER)
+          luaL_error(L, "element '%s' (%s): parameter '%s'[%d] must be a number", ename,
+                     e->type->name, p->name, i + 1);
+        v->arr[i] = lua_tonumber(L, -1);
+        if (hz_spec_check_range(p, v->arr[i], &err))
+          luaL_error(L, "element '%s' (%s): parameter '%s'[%d] %s", ename, e->type->name,
+                     p->name, i + 1, err.msg);
+        lua_pop(L, 1);
+      }
+      break;
+    }
+    case HZE_STRINGS: {
+      if (t == LUA_TSTRING) {
+        lua_newtable(L);
+        lua_pushvalue(L, -2);
+        lua_rawseti(L, -2, 1);
+        lua_replace(L, -2);
+      } else if (t != LUA_TTABLE) {
+        BAD("a list of strings");
+      }
+      int n = (int)luaL_len(L, -1);
+      hz_value_free(v);
+      v->strs = calloc((size_t)(n ? n : 1), sizeof *v->strs);
+      v->n = n;
+      for (int i = 0; i < n; i++) {
+        lua_geti(L, -1, i + 1);
+        const char* s = lua_tostring(L, -1);
+        if (lua_type(L, -1) != LUA_TSTRING || !valid_name(s))
+          luaL_error(L, "element '%s' (%s): parameter '%s'[%d] must be a name", ename,
+                     e->type->name, p->name, i + 1);
+        v->strs[i] = hzu_strdup(s);
+        lua_pop(L, 1);
+      }
+      break;
+    }
+  }
+#undef BAD
+  v->set = 1;
+}
+
+static int l_element(lua_State* L) {
+  const hze_type* type = lua_touserdata(L, lua_upvalueindex(1));
+  loader* ld = get_loader(L);
+  if (!lua_istable(L, 1))
+    luaL_error(L, "%s: expects a table of parameters: %s{ ... }", type->name, type->name);
+  lua_settop(L, 1);
+  char autoname[96];
+  lua_getfield(L, 1, "name");
+  const char* name = lua_tostring(L, -1);
+  if (lua_isnil(L, -1)) {
+    snprintf(autoname, sizeof autoname, "%s_%d", type->name, ++ld->auto_id);
+    name = autoname;
+  } else if (lua_type(L, -1) != LUA_TSTRING || !valid_name(name)) {
+    luaL_error(L, "%s: 'name' must be letters, digits, '_' or '-'", type->name);
+  }
+  char* src = caller_src(L);
+  hz_spec_elem* e = hz_spec_add_element(ld->spec, type, name, src);
+  free(src);
+  if (!e) luaL_error(L, "out of memory");
+  lua_pushnil(L);
+  while (lua_next(L, 1)) { /* stack: tbl name key value */
+    if (lua_type(L, -2) != LUA_TSTRING) luaL_error(L, "%s: keys must be names", type->name);
+    const char* k = lua_tostring(L, -2);
+    if (strcmp(k, "name") == 0) {
+      lua_pop(L, 1);
+      continue;
+    }
+    int idx = -1;
+    for (int i = 0; i < type->nparam; i++)
+      if (strcmp(type->params[i].name, k) == 0) idx = i;
+    if (idx < 0) {
+      char known[512] = "";
+      for (int i = 0; i < type->nparam; i++) {
+        if (i) strncat(known, ", ", sizeof known - strlen(known) - 1);
+        strncat(known, type->params[i].name, sizeof known - strlen(known) - 1);
+      }
+      luaL_error(L, "element '%s' (%s): unknown parameter '%s' (known: %s)", name, type->name, k,
+                 known);
+    }
+    set_value(L, e, idx, name);
+    lua_settop(L, 3); /* drop the value (and any temporary), keep the key */
+  }
+  for (int i = 0; i < type->nparam; i++)
+    if ((type->params[i].flags & HZE_REQUIRED) && !e->val[i].set)
+      luaL_error(L, "element '%s' (%s): parameter '%s' is required (%s)", name, type->name,
+                 type->params[i].name, type->params[i].doc ? type->params[i].doc : "");
+  push_handle(L, name, type->name);
+  return 1;
+}
+
+/* element("spring", {...}): the generic form, for types whose name clashes with a local */
+static int l_element_generic(lua_State* L) {
+  const char* tn = luaL_checkstring(L, 1);
+  const hze_type* type = hz_find_type(tn);
+  if (!type) luaL_error(L, "unknown element type '%s'", tn);
+  lua_pushlightuserdata(L, (void*)type);
+  lua_pushcclosure(L, l_element, 1);
+  lua_pushvalue(L, 2);
+  lua_call(L, 1, 1);
+  return 1;
+}
+
+/* ---- channel{} and initial{} ------------------------------------------------------------ */
+
+static int l_channel(lua_State* L) {
+  static const char* keys[] = {"name", "dof", "quantity", "element", "output", NULL};
+  hz_spec* s = get_loader(L)->spec;
+  hz_spec_chan c;
+  memset(&c, 0, sizeof c);
+  if (lua_type(L, 1) == LUA_TSTRING) { /* channel("m1.x"): its displacement */
+    c.name = hzu_strdup(lua_tostring(L, 1));
+    c.target = hzu_strdup(lua_tostring(L, 1));
+    c.kind = HZ_CHAN_DISP;
+  } else {
+    luaL_checktype(L, 1, LUA_TTABLE);
+    check_keys(L, 1, "channel", keys);
+    lua_getfield(L, 1, "dof");
+    lua_getfield(L, 1, "element");
+    const char* dof = ref_string(L, -2);
+    const char* el = ref_string(L, -1);
+    lua_getfield(L, 1, "name");
+    const char* name = lua_tostring(L, -1);
+    lua_getfield(L, 1, "quantity");
+    const char* quantity = lua_tostring(L, -1);
+    lua_pop(L, 1);
+    if (quantity && strcmp(quantity, "energy") == 0 && !dof && !el) {
+      c.kind = HZ_CHAN_ENERGY;
+      c.target = hzu_strdup("");
+      c.name = hzu_strdup(name ? name : "energy");
+    } else if (!!dof == !!el) {
+      luaL_error(L, "channel: give exactly one of 'dof' and 'element' (or quantity = \"energy\")");
+    } else if (dof) {
+      lua_getfield(L, 1, "quantity");
+      const char* q = luaL_optstring(L, -1, "displacement");
+      int k = hzu_choice_index("displacement|velocity|acceleration", q);
+      if (k < 0) k = hzu_choice_index("disp|vel|acc", q);
+      if (k < 0)
+        luaL_error(L, "channel: quantity must be displacement, velocity or acceleration, got '%s'", q);
+      c.kind = k;
+      c.target = hzu_strdup(dof);
+      c.name = hzu_strdup(name ? name : dof);
+    } else {
+      lua_getfield(L, 1, "output");
+      const char* o = lua_tostring(L, -1);
+      if (!o) luaL_error(L, "channel: an element channel needs 'output'");
+      c.kind = HZ_CHAN_ELEMENT;
+      c.target = hzu_strdup(el);
+      c.output = hzu_strdup(o);
+      c.name = name ? hzu_strdup(name) : hzu_printf("%s.%s", el, o);
+    }
+  }
+  c.src = caller_src(L);
+  if (hzu_reserve(&s->chan, &s->capchan, s->nchan + 1, sizeof *s->chan))
+    luaL_error(L, "out of memory");
+  s->chan[s->nchan++] = c;
+  return 0;
+}
+
+static int l_initial(lua_State* L) {
+  static const char* keys[] = {"dof", "disp", "vel", NULL};
+  hz_spec* s = get_loader(L)->spec;
+  luaL_checktype(L, 1, LUA_TTABLE);
+  check_keys(L, 1, "initial", keys);
+  lua_getfield(L, 1, "dof");
+  const char* dof = ref_string(L, -1);
+  if (!dof) luaL_error(L, "initial: 'dof' (a DOF name) is required");
+  hz_spec_init in;
+  memset(&in, 0, sizeof in);
+  lua_getfield(L, 1, "disp");
+  lua_getfield(L, 1, "vel");
+  in.has_q = !lua_isnil(L, -2);
+  in.has_v = !lua_isnil(L, -1);
+  in.q = opt_field_number(L, 1, "disp", 0.0);
+  in.v = opt_field_number(L, 1, "vel", 0.0);
+  in.dof = hzu_strdup(dof);
+  in.src = caller_src(L);
+  if (hzu_reserve(&s->init, &s->capinit, s->ninit + 1, sizeof *s->init))
+    luaL_error(L, "out of memory");
+  s->init[s->ninit++] = in;
+  return 0;
+}
+
+/* ---- the sandbox ----------------------------------------------------------------------------- */
+
+static int is_dir(const char* p) {
+  struct stat st;
+  return stat(p, &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+static int l_require(lua_State* L) {
+  loader* ld = get_loader(L);
+  const char* name = luaL_checkstring(L, 1);
+  for (const char* c = name; *c; c++)
+    if (!(*c == '_' || *c == '.' || (*c >= '0' && *c <= '9') || (*c >= 'a' && *c <= 'z') ||
+          (*c >= 'A' && *c <= 'Z')) ||
+        (c[0] == '.' && (c[1] == '.' || c[1] == 0)) || name[0] == '.')
+      luaL_error(L, "require: '%s' is not a module name (letters, digits, '_', '.')", name);
+  lua_getfield(L, LUA_REGISTRYINDEX, "hertz.loaded");
+  lua_getfield(L, -1, name);
+  if (!lua_isnil(L, -1)) return 1;
+  lua_pop(L, 1);
+  char rel[512];
+  snprintf(rel, sizeof rel, "%s", name);
+  for (char* c = rel; *c; c++)
+    if (*c == '.') *c = '/';
+  char path[4700];
+  snprintf(path, sizeof path, "%s/lib/%s.lua", ld->root, rel);
+  FILE* f = fopen(path, "r");
+  if (!f)
+    luaL_error(L, "require: no module '%s' in the model library (%s/lib/)", name, ld->root);
+  fclose(f);
+  if (luaL_loadfilex(L, path, "t") != LUA_OK) lua_error(L);
+  /* modules share the model's sandboxed globals */
+  lua_pushstring(L, name);
+  lua_call(L, 1, 1);
+  if (lua_isnil(L, -1)) {
+    lua_pop(L, 1);
+    lua_pushboolean(L, 1);
+  }
+  lua_pushvalue(L, -1);
+  lua_setfield(L, -3, name);
+  return 1;
+}
+
+static int l_load_text(lua_State* L) {
+  size_t n;
+  const char* s = luaL_checklstring(L, 1, &n);
+  const char* chunk = luaL_optstring(L, 2, "=(load)");
+  if (luaL_loadbufferx(L, s, n, chunk, "t") != LUA_OK) {
+    lua_pushnil(L);
+    lua_insert(L, -2);
+    return 2;
+  }
+  return 1;
+}
+
+static int l_print(lua_State* L) {
+  int n = lua_gettop(L);
+  fputs("hertz: model: ", stderr);
+  for (int i = 1; i <= n; i++) {
+    if (i > 1) fputc('\t', stderr);
+    fputs(luaL_tolstring(L, i, NULL), stderr);
+    lua_pop(L, 1);
+  }
+  fputc('\n', stderr);
+  return 0;
+}
+
+static void open_sandbox(lua_State* L) {
+  static const luaL_Reg libs[] = {{LUA_GNAME, luaopen_base},     {LUA_TABLIBNAME, luaopen_table},
+                                  {LUA_STRLIBNAME, luaopen_string}, {LUA_MATHLIBNAME, luaopen_math},
+                                  {LUA_UTF8LIBNAME, luaopen_utf8}, {NULL, NULL}};
+  for (const luaL_Reg* l = libs; l->func; l++) {
+    luaL_requiref(L, l->name, l->func, 1);
+    lua_pop(L, 1);
+  }
+  static const char* removed[] = {"dofile", "loadfile", "collectgarbage", "require", NULL};
+  for (int i = 0; removed[i]; i++) {
+    lua_pushnil(L);
+    lua_setglobal(L, removed[i]);
+  }
+  /* string.dump would hand out bytecode; load below only takes text anyway */
+  lua_getglobal(L, "string");
+  lua_pushnil(L);
+  lua_setfield(L, -2, "dump");
+  lua_pop(L, 1);
+  lua_pushcfunction(L, l_load_text);
+  lua_setglobal(L, "load");
+  lua_pushcfunction(L, l_print);
+  lua_setglobal(L, "print");
+  lua_pushcfunction(L, l_require);
+  lua_setglobal(L, "require");
+  lua_newtable(L);
+  lua_setfield(L, LUA_REGISTRYINDEX, "hertz.loaded");
+
+  luaL_newmetatable(L, HANDLE_MT);
+  lua_pushcfunction(L, handle_index);
+  lua_setfield(L, -2, "__index");
+  lua_pushcfunction(L, handle_tostring);
+  lua_setfield(L, -2, "__tostring");
+  lua_pop(L, 1);
+
+  static const luaL_Reg dsl[] = {{"model", l_model},     {"param", l_param},
+                                 {"simulation", l_simulation}, {"channel", l_channel},
+                                 {"initial", l_initial}, {"element", l_element_generic},
+                                 {"rpm", u_rpm},         {"mm", u_mm},
+                                 {"um", u_um},           {"deg", u_deg},
+                                 {"to_rpm", u_to_rpm},   {NULL, NULL}};
+  for (const luaL_Reg* r = dsl; r->func; r++) {
+    lua_pushcfunction(L, r->func);
+    lua_setglobal(L, r->name);
+  }
+  for (int i = 0; i < hz_type_count(); i++) {
+    const hze_type* t = hz_type_at(i);
+    lua_pushlightuserdata(L, (void*)t);
+    lua_pushcclosure(L, l_element, 1);
+    lua_setglobal(L, t->name);
+  }
+}
+
+static int msgh(lua_State* L) {
+  if (!lua_isstring(L, 1))
+    lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
+  return 1;
+}
+
+static void find_root(loader* ld, const char* path) {
+  char dir[4096];
+  snprintf(dir, sizeof dir, "%s", path);
+  char* slash = strrchr(dir, '/');
+  if (slash) *slash = 0;
+  else snprintf(dir, sizeof dir, ".");
+  char probe[4200];
+  char cur[4096];
+  snprintf(cur, sizeof cur, "%s", dir);
+  for (int up = 0; up < 4; up++) {
+    snprintf(probe, sizeof probe, "%s/lib", cur);
+    if (is_dir(probe)) {
+      snprintf(ld->root, sizeof ld->root, "%s", cur);
+      return;
+    }
+    size_t n = strlen(cur);
+    if (n + 3 >= sizeof cur) break;
+    strcat(cur, "/..");
+  }
+  snprintf(ld->root, sizeof ld->root, "%s", dir);
+}
+
+hz_spec* hz_load_lua(const char* path, const hz_override* sets, int nset, hz_error* err) {
+  loader ld;
+  memset(&ld, 0, sizeof ld);
+  ld.mem_limit = HZ_LUA_MEMORY_LIMIT;
+  ld.sets = sets;
+  ld.nset = nset;
+  ld.used = calloc((size_t)(nset ? nset : 1), sizeof *ld.used);
+  const char* base = strrchr(path, '/');
+  char stem[256];
+  snprintf(stem, sizeof stem, "%s", base ? base + 1 : path);
+  char* dot = strrchr(stem, '.');
+  if (dot) *dot = 0;
+  ld.spec = hz_spec_new(stem, path);
+  if (!ld.used || !ld.spec) {
+    free(ld.used);
+    hz_spec_free(ld.spec);
+    hzu_error(err, HZ_ERR_MEMORY, "out of memory");
+    return NULL;
+  }
+  find_root(&ld, path);
+  FILE* f = fopen(path, "r");
+  if (!f) {
+    hzu_error(err, HZ_ERR_IO, "%s: cannot open model file: %s", path, strerror(errno));
+    goto fail;
+  }
+  fclose(f);
+  lua_State* L = lua_newstate(bounded_alloc, &ld);
+  if (!L) {
+    hzu_error(err, HZ_ERR_MEMORY, "cannot create a Lua state");
+    goto fail;
+  }
+  lua_pushlightuserdata(L, &ld);
+  lua_setfield(L, LUA_REGISTRYINDEX, LOADER_KEY);
+  open_sandbox(L);
+  lua_sethook(L, count_hook, LUA_MASKCOUNT, HZ_LUA_HOOK_EVERY);
+  lua_pushcfunction(L, msgh);
+  int rc = luaL_loadfilex(L, path, "t");
+  if (rc == LUA_OK) rc = lua_pcall(L, 0, 0, 1);
+  if (rc != LUA_OK) {
+    const char* msg = lua_tostring(L, -1);
+    hzu_error(err, HZ_ERR_INPUT, "%s", msg ? msg : "error in model");
+    lua_close(L);
+    goto fail;
+  }
+  lua_close(L);
+  for (int i = 0; i < nset; i++)
+    if (!ld.used[i]) {
+      char known[512] = "";
+      for (int k = 0; k < ld.spec->nparam; k++) {
+        if (k) strncat(known, ", ", sizeof known - strlen(known) - 1);
+        strncat(known, ld.spec->param[k].name, sizeof known - strlen(known) - 1);
+      }
+      hzu_error(err, HZ_ERR_INPUT, "--set %s: the model declares no parameter '%s' (it has: %s)",
+                sets[i].name, sets[i].name, *known ? known : "none");
+      goto fail;
+    }
+  free(ld.used);
+  return ld.spec;
+fail:
+  free(ld.used);
+  hz_spec_free(ld.spec);
+  return NULL;
+}

@@ -1,0 +1,261 @@
+/*
+ * hertz.h — the public engine API.
+ *
+ * Three tiers, as in MuJoCo:
+ *   hz_spec   mutable description built by a Lua model file (hz_load_lua) or by C code;
+ *   hz_model  immutable, compiled from a spec (hz_compile): flat arrays, sizes and offsets;
+ *   hz_data   everything that changes during one run: state, workspace, solver statistics.
+ * One hz_data per thread; any number of them may share one hz_model.
+ *
+ * States.  Every DOF j has a displacement q_j and a velocity v_j; constraint k has a multiplier
+ * lambda_k.  The state vector is y = [q (ndof) | v (ndof) | lambda (nconstraint)], and the
+ * mechanics are  q' = v,  M v' = f(t, q, v) + G^T lambda,  0 = g(t, q, v)  with M diagonal.
+ *
+ * Errors are values: every call that can fail returns non-zero (or NULL) and fills an hz_error
+ * with one line naming the file:line, element and parameter concerned.  Nothing here exits.
+ */
+#ifndef HERTZ_H
+#define HERTZ_H
+
+#include <stdint.h>
+
+#include "hertz_element.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define HZ_VERSION "0.1.0"
+
+typedef struct hz_error {
+  int code;        /* 0: no error; otherwise an hz_status */
+  char msg[1024];  /* one line, no trailing newline */
+} hz_error;
+
+typedef enum hz_status {
+  HZ_OK = 0,
+  HZ_ERR_INPUT = 1,   /* the model or the command line is wrong */
+  HZ_ERR_SOLVER = 2,  /* the integration failed (time and DOF in the message) */
+  HZ_ERR_IO = 3,      /* a file could not be read or written */
+  HZ_ERR_MEMORY = 4
+} hz_status;
+
+typedef struct hz_spec hz_spec;
+typedef struct hz_data hz_data;
+
+/* ---- declared model parameters (param{} in Lua) ------------------------------------------ */
+
+typedef enum hz_param_type { HZ_PARAM_NUMBER, HZ_PARAM_STRING, HZ_PARAM_BOOL } hz_param_type;
+
+typedef struct hz_model_param {
+  char* name;
+  hz_param_type type;
+  char* value;     /* the value used, as text (numbers printed with %.17g) */
+  char* fallback;  /* the declared default, as text */
+  char* unit;      /* "" if none */
+  char* doc;
+  char* choices;   /* "a|b|c" for strings restricted to choices, else NULL */
+  double min, max; /* numbers: allowed range (-inf/+inf when not given) */
+  int overridden;  /* 1 if set from the command line */
+} hz_model_param;
+
+/* ---- channels ---------------------------------------------------------------------------- */
+
+typedef enum hz_chan_kind {
+  HZ_CHAN_DISP = 0,   /* q of a DOF */
+  HZ_CHAN_VEL = 1,    /* v of a DOF */
+  HZ_CHAN_ACC = 2,    /* v' of a DOF, from the right-hand side at the sample */
+  HZ_CHAN_ELEMENT = 3, /* an element output */
+  HZ_CHAN_ENERGY = 4   /* total kinetic + potential energy (elements that report it), J */
+} hz_chan_kind;
+
+/* ---- the compiled model ------------------------------------------------------------------ */
+
+typedef struct hz_model {
+  char* name;             /* model name (model "..." in Lua) */
+  char* path;             /* model file, or "" */
+
+  /* sizes */
+  int ndof;               /* mechanical DOFs */
+  int ncon;               /* algebraic constraints (multipliers) */
+  int nstate;             /* 2*ndof + ncon */
+  int nelem;              /* element instances */
+  int nlocal;             /* sum over elements of their bound DOFs */
+  int nout;               /* sum over elements of their outputs */
+  int nwork;              /* scratch doubles for all elements */
+  int maxlocal;           /* largest nlocal of one element */
+  int maxcon;             /* largest constraint count of one element */
+
+  /* DOFs */
+  char** dof_name;        /* (ndof)  "body.x" */
+  int* dof_kind;          /* (ndof)  hze_dof_kind */
+  double* dof_mass;       /* (ndof)  kg or kg m^2 */
+  double* dof_invmass;    /* (ndof)  1/mass */
+  int* dof_elem;          /* (ndof)  element that created the DOF */
+  double* q0;             /* (ndof)  initial displacement */
+  double* v0;             /* (ndof)  initial velocity */
+
+  /* elements */
+  const hze_type** elem_type; /* (nelem) */
+  char** elem_name;       /* (nelem) */
+  char** elem_src;        /* (nelem) "file.lua:12" where the element was declared */
+  void** elem_impl;       /* (nelem) private compiled data of the element */
+  int* elem_locadr;       /* (nelem) first entry in loc_* */
+  int* elem_locnum;       /* (nelem) bound DOFs */
+  int* elem_conadr;       /* (nelem) first constraint (global index) */
+  int* elem_connum;       /* (nelem) constraints */
+  int* elem_outadr;       /* (nelem) first output in out_* */
+  int* elem_outnum;       /* (nelem) outputs */
+  int* elem_workadr;      /* (nelem) first scratch double */
+  int* elem_slotadr;      /* (nelem) first entry in slot_* */
+  int* loc_dof;           /* (nlocal) global DOF of each bound DOF */
+  int* loc_forced;        /* (nlocal) 1 if the element applies force on it */
+  char** out_name;        /* (nout)  element output names */
+  char** out_unit;        /* (nout) */
+
+  /* Jacobian pattern: CSC over the states, full diagonal, fixed for the whole run. */
+  int nnz;
+  int* colptr;            /* (nstate+1) */
+  int* rowval;            /* (nnz) */
+  int* diag_slot;         /* (nstate)  slot of (i,i) */
+  int* qv_slot;           /* (ndof)    slot of (row q_j, col v_j): the identity q' = v */
+  int nslot;
+  /* Per element, for each forced local row a and local column b (row-major, a over all locals,
+   * -1 where a is not forced), the slots of (row v_a, col q_b) and (row v_a, col v_b); then for
+   * constraints k: (row v_a, col lambda_k) per local a, and (row g_k, col q_b), (row g_k, col v_b). */
+  int* slot_q;            /* (nslot) */
+  int* slot_v;            /* (nslot) */
+
+  /* channels written by a run */
+  int nchan;
+  char** chan_name;       /* (nchan) */
+  char** chan_unit;       /* (nchan) */
+  int* chan_kind;         /* (nchan) hz_chan_kind */
+  int* chan_index;        /* (nchan) DOF, or global output index */
+
+  /* declared parameters, in declaration order */
+  int nparam;
+  hz_model_param* param;  /* (nparam) */
+
+  /* simulation defaults from the model file (simulation{}), overridable by options */
+  double t_end, settle, fs;
+} hz_model;
+
+/* ---- solver options and statistics ------------------------------------------------------ */
+
+typedef enum hz_solver { HZ_CVODE = 0, HZ_IDA = 1 } hz_solver;
+typedef enum hz_linsol { HZ_KLU = 0, HZ_DENSE = 1 } hz_linsol;
+
+/* State kinds for default absolute tolerances. */
+typedef enum hz_state_kind {
+  HZ_KIND_DISPLACEMENT = 0, HZ_KIND_ANGLE, HZ_KIND_VELOCITY, HZ_KIND_ANGULAR_VELOCITY,
+  HZ_KIND_MULTIPLIER, HZ_NKIND
+} hz_state_kind;
+
+typedef struct hz_options {
+  hz_solver solver;
+  hz_linsol linsol;
+  double rtol;
+  double atol[HZ_NKIND]; /* <= 0: default rtol * hz_atol_scale(kind) */
+  double t_end;          /* recorded duration, s */
+  double settle;         /* simulated before recording, s */
+  double fs;             /* output sample rate, Hz */
+  long max_steps;        /* per output interval */
+  int fd_jacobian;       /* 1: let SUNDIALS difference the Jacobian (dense only), for comparison */
+  int progress;          /* 1: progress line on stderr */
+} hz_options;
+
+typedef struct hz_stats {
+  long steps, rhs_evals, jac_evals, lin_setups, lin_solves;
+  long err_test_fails, nonlin_iters, nonlin_conv_fails;
+  double last_step, wall_s;
+  long samples;
+} hz_stats;
+
+/* ---- loading and compiling --------------------------------------------------------------- */
+
+typedef struct hz_override {
+  const char* name;
+  const char* value;
+} hz_override;
+
+/* Run a Lua model file in a sandbox and return its spec.  `sets` override declared parameters;
+ * an unknown name or an ill-typed value is an error. */
+hz_spec* hz_load_lua(const char* path, const hz_override* sets, int nset, hz_error* err);
+void hz_spec_free(hz_spec* spec);
+
+hz_model* hz_compile(const hz_spec* spec, hz_error* err);
+void hz_model_free(hz_model* m);
+
+hz_data* hz_data_new(const hz_model* m, hz_error* err);
+void hz_data_free(hz_data* d);
+
+/* ---- evaluation -------------------------------------------------------------------------- */
+
+/* y0: the model's initial state (multipliers zero). */
+void hz_initial_state(const hz_model* m, double* y);
+/* ydot = the ODE right-hand side (unconstrained models, or constrained with y's multipliers).
+ * Returns 0, or non-zero with d's failure record set when an element produced NaN/Inf. */
+int hz_rhs(const hz_model* m, hz_data* d, double t, const double* y, double* ydot);
+/* vals (nnz, aligned with colptr/rowval) = d(ydot)/dy of hz_rhs. */
+int hz_jacobian(const hz_model* m, hz_data* d, double t, const double* y, double* vals);
+/* Residual form (IDA): r = [q' - v | v' - M^-1 (f + G^T lambda) | g]. */
+int hz_residual(const hz_model* m, hz_data* d, double t, const double* y, const double* yp,
+                double* r);
+/* vals = dr/dy + cj * dr/dy' on the same pattern. */
+int hz_residual_jacobian(const hz_model* m, hz_data* d, double t, const double* y, double cj,
+                         double* vals);
+/* Consistent multipliers for a constrained model at (t, y): lambda such that the velocity-level
+ * constraints stay satisfied (d/dt g = 0); written into y.  No-op without constraints. */
+int hz_consistent_multipliers(const hz_model* m, hz_data* d, double t, double* y, hz_error* err);
+/* Kinetic + potential energy of the elements that report it, J. */
+double hz_energy(const hz_model* m, hz_data* d, double t, const double* y);
+/* Channel values at a state (accelerations from the right-hand side). */
+int hz_channels(const hz_model* m, hz_data* d, double t, const double* y, double* out);
+
+/* Compare the analytic Jacobian with central finite differences of hz_rhs (or of the residual,
+ * for constrained models) at (t, y). */
+typedef struct hz_jac_report {
+  double worst_rel;   /* worst relative difference over all entries */
+  int worst_row, worst_col;
+  int missing;        /* finite-difference entries outside the declared pattern */
+  int missing_row, missing_col;
+  double missing_value;
+} hz_jac_report;
+int hz_jac_check(const hz_model* m, hz_data* d, double t, const double* y, hz_jac_report* rep);
+/* "v[pinion.x]" / "q[...]" / "lambda[element]" for state index i; buf >= 96 bytes. */
+const char* hz_state_name(const hz_model* m, int i, char* buf, int n);
+hz_state_kind hz_state_kind_of(const hz_model* m, int i);
+double hz_atol_scale(hz_state_kind kind);
+
+/* ---- running ----------------------------------------------------------------------------- */
+
+void hz_options_default(hz_options* o, const hz_model* m);
+
+/* Called for every output sample with the channel values; non-zero stops the run (the status is
+ * returned as HZ_ERR_IO with err filled by the callback's owner). */
+typedef int (*hz_sample_fn)(void* user, double t, const double* chan, int nchan);
+
+int hz_run(const hz_model* m, hz_data* d, const hz_options* o, hz_sample_fn fn, void* user,
+           hz_error* err);
+const hz_stats* hz_data_stats(const hz_data* d);
+/* Mean velocity of each DOF over the recorded interval of the last run (ndof). */
+const double* hz_data_mean_velocity(const hz_data* d);
+/* The state at the end of the last run (nstate). */
+const double* hz_data_state(const hz_data* d);
+
+/* Element metadata for a sidecar: calls each element's metadata hook. */
+typedef void (*hz_meta_fn)(void* user, const char* elem, const char* key, const char* text,
+                           double value, const char* unit);
+void hz_model_metadata(const hz_model* m, const double* mean_v, hz_meta_fn fn, void* user);
+
+/* ---- element registry -------------------------------------------------------------------- */
+
+const hze_type* hz_find_type(const char* name);
+int hz_type_count(void);
+const hze_type* hz_type_at(int i);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* HERTZ_H */

@@ -1,0 +1,191 @@
+/*
+ * hertz_element.h — the element API of hertz.
+ *
+ * An element is a force law between a few degrees of freedom (DOFs).  It is described by one
+ * constant `hze_type` (a vtable plus a parameter table) and has, per compiled model, one private
+ * `impl` object that it builds in `declare` from its parameters and then only reads.
+ *
+ * Life of an element
+ *   1. The Lua model calls the element's constructor, e.g. `spring{a="m1.x", k=1e4}`.  The engine
+ *      checks every key against `params` (unknown key, wrong type, out of range: error with the
+ *      model's file:line) and stores the values in the spec.
+ *   2. compile: `declare(b, &impl)` reads parameters (hze_real, hze_enum, ...), creates DOFs
+ *      (bodies only) or binds DOF references, declares outputs and algebraic constraints, builds
+ *      whatever depends only on geometry (stiffness tables, ...) and returns its impl.
+ *      Its local DOF list is fixed from now on; its Jacobian pattern is the dense block
+ *      forced-DOFs x all-local-DOFs, declared once (a superset for contacts that open and close).
+ *   3. run: `forces(impl, ev, f)` adds generalized forces on its local DOFs; `jacobian` adds
+ *      their derivatives into dense local blocks that the engine scatters into the global CSC
+ *      matrix through slots computed at compile time.  Neither may allocate, print, or keep
+ *      state between calls: the right-hand side must be a pure function of (t, q, v, lambda).
+ *
+ * Conventions: SI units; local arrays are row-major, element-local (index a = 0..nlocal-1 in the
+ * order the element bound its DOFs).  Ground is not a DOF: a reference to ground returns
+ * HZE_GROUND and the element treats that side as fixed.
+ */
+#ifndef HERTZ_ELEMENT_H
+#define HERTZ_ELEMENT_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Bumped whenever hze_type or any function below changes in a way that breaks binaries. */
+#define HZE_ABI_VERSION 1
+
+#define HZE_GROUND (-1)  /* returned by hze_bind_dof for a reference to ground */
+
+/* ---- parameters ------------------------------------------------------------------------- */
+
+typedef enum hze_param_kind {
+  HZE_REAL,  /* a number in SI units */
+  HZE_INT,   /* an integer */
+  HZE_BOOL,  /* true / false */
+  HZE_ENUM,  /* one word of `choices` ("rect|halfsine"); read as its index */
+  HZE_DOF,   /* the name of a DOF ("pinion.theta"), or "ground" when HZE_MAY_BE_GROUND */
+  HZE_BODY,  /* the name of a body; the element binds its sub-DOFs ("<body>.x") */
+  HZE_REALS, /* an array of numbers */
+  HZE_STRINGS /* an array of words (e.g. the DOF names a body creates) */
+} hze_param_kind;
+
+/* hze_param.flags */
+#define HZE_REQUIRED 1u       /* no default: the model must give it */
+#define HZE_MIN_EXCLUSIVE 2u  /* value must be > min (otherwise >= min) */
+#define HZE_MAX_EXCLUSIVE 4u  /* value must be < max */
+#define HZE_MAY_BE_GROUND 8u  /* HZE_DOF / HZE_BODY: may be absent or "ground" */
+
+typedef struct hze_param {
+  const char* name;     /* key in the Lua table */
+  hze_param_kind kind;
+  const char* unit;     /* SI unit of the value ("N/m"), "" if dimensionless */
+  double def;           /* default (REAL/INT/BOOL/ENUM index); ignored if HZE_REQUIRED */
+  double min, max;      /* allowed range for REAL/INT, inclusive unless flagged */
+  unsigned flags;
+  const char* choices;  /* HZE_ENUM: words separated by '|', the first is index 0 */
+  const char* doc;      /* one line for `hertz params` and the docs */
+} hze_param;
+
+/* ---- the state an element sees ---------------------------------------------------------- */
+
+typedef struct hze_eval {
+  double t;              /* time, s */
+  const double* q;       /* (nlocal) generalized displacements of the bound DOFs */
+  const double* v;       /* (nlocal) generalized velocities */
+  const double* lambda;  /* (nconstraint) multipliers of this element's constraints, or NULL */
+  double* work;          /* (nwork) scratch reserved by hze_reserve_work, or NULL */
+} hze_eval;
+
+/* Jacobian blocks, zeroed by the engine before each call; row-major local.  Only rows of forced
+ * DOFs are used.  dfdl/dgdq/dgdv exist only for elements with constraints (else NULL). */
+typedef struct hze_jac {
+  double* dfdq;  /* (nlocal x nlocal)      d f_a / d q_b */
+  double* dfdv;  /* (nlocal x nlocal)      d f_a / d v_b */
+  double* dfdl;  /* (nlocal x nconstraint) d f_a / d lambda_k */
+  double* dgdq;  /* (nconstraint x nlocal) d g_k / d q_b */
+  double* dgdv;  /* (nconstraint x nlocal) d g_k / d v_b */
+} hze_jac;
+
+/* ---- declaring (compile time only) ------------------------------------------------------ */
+
+typedef struct hze_build hze_build; /* opaque: the engine's view of one element being compiled */
+
+typedef enum hze_dof_kind {
+  HZE_DISPLACEMENT = 0, /* m; its velocity in m/s */
+  HZE_ANGLE = 1         /* rad; its velocity in rad/s */
+} hze_dof_kind;
+
+/* hze_bind_dof roles */
+#define HZE_FORCED 1 /* the element applies generalized force on this DOF */
+#define HZE_READ 0   /* the element only reads it (e.g. a shaft angle that places the balls) */
+
+/* Parameter values, by index into the type's `params` table. */
+double hze_real(const hze_build* b, int param);
+int hze_int(const hze_build* b, int param);
+int hze_bool(const hze_build* b, int param);
+int hze_enum(const hze_build* b, int param);
+const double* hze_reals(const hze_build* b, int param, int* n);
+const char* hze_string_at(const hze_build* b, int param, int i, int* n); /* HZE_STRINGS */
+int hze_is_set(const hze_build* b, int param); /* 1 if the model gave it explicitly */
+const char* hze_name(const hze_build* b);      /* the element's instance name */
+
+/* Create a DOF "<element name>.<suffix>" with its mass (kg) or inertia (kg m^2), which must be
+ * > 0.  Returns its local index.  Used by bodies. */
+int hze_new_dof(hze_build* b, const char* suffix, hze_dof_kind kind, double mass);
+
+/* Bind the DOF named by parameter `param` (HZE_DOF; sub == NULL) or "<body>.<sub>" (HZE_BODY).
+ * Returns the local index, or HZE_GROUND.  The same global DOF bound twice returns the same local
+ * index.  Fails (returns -2 and records the error) when the DOF does not exist. */
+int hze_bind_dof(hze_build* b, int param, const char* sub, int role);
+
+/* Add lumped mass to a bound DOF (e.g. a housing mass on an existing DOF). */
+void hze_add_mass(hze_build* b, int local, double mass);
+
+/* Kind of a bound DOF (translation or rotation), to validate what a model connects. */
+hze_dof_kind hze_dof_kind_of(const hze_build* b, int local);
+
+/* Declare an output channel of this element ("force", "N"); returns its index. */
+int hze_output(hze_build* b, const char* name, const char* unit);
+
+/* Declare an algebraic constraint g(t, q, v) = 0 with multiplier lambda; returns its index. */
+int hze_constraint(hze_build* b);
+
+/* Reserve n doubles of per-run scratch (ev->work). */
+void hze_reserve_work(hze_build* b, int n);
+
+/* Report an error about parameter `param` (-1: the element as a whole).  Returns a non-zero
+ * status to return from declare/check.  The engine prefixes file:line, element and parameter. */
+int hze_fail(hze_build* b, int param, const char* fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+/* A warning, printed once per compile with the same prefix. */
+void hze_warn(hze_build* b, int param, const char* fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+
+/* ---- run metadata (sidecar) ------------------------------------------------------------- */
+
+typedef struct hze_meta hze_meta; /* opaque: writes key/value pairs into the run's sidecar */
+void hze_meta_real(hze_meta* m, const char* key, double value, const char* unit);
+void hze_meta_text(hze_meta* m, const char* key, const char* value);
+
+/* ---- the vtable ------------------------------------------------------------------------- */
+
+typedef struct hze_type {
+  int abi_version;       /* HZE_ABI_VERSION at the time the element was built */
+  const char* name;      /* Lua constructor name: letters, digits, '_' */
+  const char* doc;       /* one paragraph */
+  const hze_param* params;
+  int nparam;
+  unsigned flags;        /* HZE_TYPE_* */
+
+  /* Cross-parameter validation beyond the ranges of `params` (may be NULL). */
+  int (*check)(hze_build* b);
+  /* Bind/create DOFs, declare outputs/constraints/work, precompute; *impl may stay NULL. */
+  int (*declare)(hze_build* b, void** impl);
+  void (*destroy)(void* impl);
+
+  /* f[a] += generalized force on local DOF a; g[k] = constraint residual (NULL if none). */
+  void (*forces)(const void* impl, const hze_eval* ev, double* f, double* g);
+  /* Analytic derivatives of forces (may be NULL for elements with constant forces). */
+  void (*jacobian)(const void* impl, const hze_eval* ev, hze_jac* jac);
+  /* out[k] for each declared output (may be NULL). */
+  void (*outputs)(const void* impl, const hze_eval* ev, double* out);
+  /* Potential energy stored in the element, J (may be NULL: none, or not conservative). */
+  double (*energy)(const void* impl, const hze_eval* ev);
+  /* Facts for the sidecar; ev->v holds the mean velocities over the recorded run (may be NULL). */
+  void (*metadata)(const void* impl, const hze_eval* ev, hze_meta* m);
+} hze_type;
+
+/* hze_type.flags */
+#define HZE_TYPE_CREATES_DOFS 1u /* declare() calls hze_new_dof; compiled before all others */
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* HERTZ_ELEMENT_H */

@@ -1,0 +1,10 @@
+# Each C test is one executable asserting numbers; shell tests drive the CLI.
+function(hertz_test name)
+  add_executable(${name} ${name}.c)
+  target_link_libraries(${name} PRIVATE hertz_core)
+  target_compile_definitions(${name} PRIVATE HZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}" _DEFAULT_SOURCE)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/engine)
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+hertz_test(test_linear)
