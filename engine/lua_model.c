@@ -13,6 +13,7 @@
  */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
+#include <stdarg.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -26,7 +27,7 @@
 #include "internal.h"
 
 #define HZ_LUA_MEMORY_LIMIT (256u << 20)  /* bytes */
-#define HZ_LUA_INSTRUCTION_LIMIT 500000000L /* VM instructions */
+#define HZ_LUA_INSTRUCTION_LIMIT 200000000L /* VM instructions */
 #define HZ_LUA_HOOK_EVERY 10000
 
 typedef struct loader {
@@ -42,6 +43,20 @@ typedef struct loader {
 
 static const char* LOADER_KEY = "hertz.loader";
 static const char* HANDLE_MT = "hertz.element";
+
+/* luaL_error with C's printf formats (luaL_error knows no %g): prefixed by the caller's file:line */
+static int lfail(lua_State* L, const char* fmt, ...) __attribute__((format(printf, 2, 3)));
+static int lfail(lua_State* L, const char* fmt, ...) {
+  char buf[1024];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(buf, sizeof buf, fmt, ap);
+  va_end(ap);
+  luaL_where(L, 1);
+  lua_pushstring(L, buf);
+  lua_concat(L, 2);
+  return lua_error(L);
+}
 
 static loader* get_loader(lua_State* L) {
   lua_getfield(L, LUA_REGISTRYINDEX, LOADER_KEY);
@@ -68,9 +83,15 @@ static void count_hook(lua_State* L, lua_Debug* ar) {
   (void)ar;
   loader* ld = get_loader(L);
   ld->instructions += HZ_LUA_HOOK_EVERY;
-  if (ld->instructions > HZ_LUA_INSTRUCTION_LIMIT)
-    luaL_error(L, "instruction limit exceeded (%d million): an endless loop in the model?",
-               (int)(HZ_LUA_INSTRUCTION_LIMIT / 1000000));
+  if (ld->instructions > HZ_LUA_INSTRUCTION_LIMIT) {
+    lua_Debug at;
+    const char* where = "?";
+    int line = 0;
+    if (lua_getstack(L, 0, &at) && lua_getinfo(L, "Sl", &at)) where = at.short_src, line = at.currentline;
+    lua_pushfstring(L, "%s:%d: instruction limit exceeded (%d million): an endless loop in the model?",
+                    where, line, (int)(HZ_LUA_INSTRUCTION_LIMIT / 1000000));
+    lua_error(L);
+  }
 }
 
 /* "file:line" of the Lua code that called the running C function */
@@ -112,7 +133,7 @@ static double opt_field_number(lua_State* L, int t, const char* k, double def) {
   lua_getfield(L, t, k);
   double v = def;
   if (!lua_isnil(L, -1)) {
-    if (lua_type(L, -1) != LUA_TNUMBER) luaL_error(L, "'%s' must be a number", k);
+    if (lua_type(L, -1) != LUA_TNUMBER) lfail(L, "'%s' must be a number", k);
     v = lua_tonumber(L, -1);
   }
   lua_pop(L, 1);
@@ -123,7 +144,7 @@ static void check_keys(lua_State* L, int t, const char* what, const char* const*
   lua_pushnil(L);
   while (lua_next(L, t)) {
     lua_pop(L, 1);
-    if (lua_type(L, -1) != LUA_TSTRING) luaL_error(L, "%s: keys must be names", what);
+    if (lua_type(L, -1) != LUA_TSTRING) lfail(L, "%s: keys must be names", what);
     const char* k = lua_tostring(L, -1);
     int ok = 0;
     for (int i = 0; keys[i]; i++) ok |= strcmp(keys[i], k) == 0;
@@ -133,7 +154,7 @@ static void check_keys(lua_State* L, int t, const char* what, const char* const*
         if (i) strcat(known, ", ");
         strncat(known, keys[i], sizeof known - strlen(known) - 3);
       }
-      luaL_error(L, "%s: unknown key '%s' (known: %s)", what, k, known);
+      lfail(L, "%s: unknown key '%s' (known: %s)", what, k, known);
     }
   }
 }
@@ -147,7 +168,7 @@ static int l_simulation(lua_State* L) {
   s->settle = opt_field_number(L, 1, "settle", s->settle);
   s->fs = opt_field_number(L, 1, "fs", s->fs);
   if (s->settle < 0 || (s->t_end != 0 && s->t_end <= 0) || (s->fs != 0 && s->fs <= 0))
-    luaL_error(L, "simulation: t_end and fs must be > 0 and settle >= 0");
+    lfail(L, "simulation: t_end and fs must be > 0 and settle >= 0");
   return 0;
 }
 
@@ -171,13 +192,13 @@ static int l_param(lua_State* L) {
   check_keys(L, 1, "param", keys);
   lua_getfield(L, 1, "name");
   const char* name = lua_tostring(L, -1);
-  if (!name || !*name) luaL_error(L, "param: 'name' (a string) is required");
+  if (!name || !*name) lfail(L, "param: 'name' (a string) is required");
   for (int i = 0; i < s->nparam; i++)
-    if (strcmp(s->param[i].name, name) == 0) luaL_error(L, "param '%s' is declared twice", name);
+    if (strcmp(s->param[i].name, name) == 0) lfail(L, "param '%s' is declared twice", name);
   lua_getfield(L, 1, "default");
   int dt = lua_type(L, -1);
   if (dt != LUA_TNUMBER && dt != LUA_TSTRING && dt != LUA_TBOOLEAN)
-    luaL_error(L, "param '%s': 'default' must be a number, a string or a boolean", name);
+    lfail(L, "param '%s': 'default' must be a number, a string or a boolean", name);
   lua_getfield(L, 1, "unit");
   lua_getfield(L, 1, "doc");
   lua_getfield(L, 1, "choices");
@@ -189,13 +210,13 @@ static int l_param(lua_State* L) {
     for (lua_Integer i = 1; i <= n; i++) {
       lua_geti(L, -1, i);
       const char* c = lua_tostring(L, -1);
-      if (!c) luaL_error(L, "param '%s': choices must be strings", name);
+      if (!c) lfail(L, "param '%s': choices must be strings", name);
       if (i > 1) strncat(choices, "|", sizeof choices - strlen(choices) - 1);
       strncat(choices, c, sizeof choices - strlen(choices) - 1);
       lua_pop(L, 1);
     }
   } else if (!lua_isnil(L, -1)) {
-    luaL_error(L, "param '%s': 'choices' must be a list of strings", name);
+    lfail(L, "param '%s': 'choices' must be a list of strings", name);
   }
   double mn = opt_field_number(L, 1, "min", -HUGE_VAL), mx = opt_field_number(L, 1, "max", HUGE_VAL);
 
@@ -221,11 +242,11 @@ static int l_param(lua_State* L) {
       errno = 0;
       v = strtod(given, &end);
       if (end == given || *end || errno == ERANGE || !isfinite(v))
-        luaL_error(L, "param '%s' expects a number%s%s, got '%s'", name, *unit ? " in " : "",
+        lfail(L, "param '%s' expects a number%s%s, got '%s'", name, *unit ? " in " : "",
                    unit, given);
     }
     if (v < mn || v > mx)
-      luaL_error(L, "param '%s' = %g is out of range [%g, %g]%s%s", name, v, mn, mx,
+      lfail(L, "param '%s' = %g is out of range [%g, %g]%s%s", name, v, mn, mx,
                  *unit ? " " : "", unit);
     p.value = hzu_strdup(hzu_fmt_double(v, nb, sizeof nb));
     lua_pushnumber(L, v);
@@ -234,7 +255,7 @@ static int l_param(lua_State* L) {
     p.type = HZ_PARAM_BOOL;
     p.fallback = hzu_strdup(v ? "true" : "false");
     if (given && parse_bool(given, &v))
-      luaL_error(L, "param '%s' expects true or false, got '%s'", name, given);
+      lfail(L, "param '%s' expects true or false, got '%s'", name, given);
     p.value = hzu_strdup(v ? "true" : "false");
     lua_pushboolean(L, v);
   } else {
@@ -243,7 +264,7 @@ static int l_param(lua_State* L) {
     p.fallback = hzu_strdup(v);
     if (given) v = given;
     if (*choices && hzu_choice_index(choices, v) < 0)
-      luaL_error(L, "param '%s' must be one of %s, got '%s'", name, choices, v);
+      lfail(L, "param '%s' must be one of %s, got '%s'", name, choices, v);
     p.value = hzu_strdup(v);
     lua_pushstring(L, v);
   }
@@ -252,7 +273,7 @@ static int l_param(lua_State* L) {
   p.doc = hzu_strdup(doc);
   p.choices = *choices ? hzu_strdup(choices) : NULL;
   if (hzu_reserve(&s->param, &s->capparam, s->nparam + 1, sizeof *s->param))
-    luaL_error(L, "out of memory");
+    lfail(L, "out of memory");
   s->param[s->nparam++] = p;
   return 1;
 }
@@ -316,14 +337,14 @@ static void set_value(lua_State* L, hz_spec_elem* e, int k, const char* ename) {
   int t = lua_type(L, -1);
   hz_error err = {0};
 #define BAD(what)                                                                              \
-  luaL_error(L, "element '%s' (%s): parameter '%s' must be %s, got %s", ename, e->type->name, \
+  lfail(L, "element '%s' (%s): parameter '%s' must be %s, got %s", ename, e->type->name, \
              p->name, what, luaL_typename(L, -1))
   switch (p->kind) {
     case HZE_REAL:
     case HZE_INT:
       if (t != LUA_TNUMBER) BAD(p->kind == HZE_INT ? "an integer" : "a number");
       if (hz_spec_set_real(e, k, lua_tonumber(L, -1), &err))
-        luaL_error(L, "element '%s' (%s): parameter '%s' %s", ename, e->type->name, p->name,
+        lfail(L, "element '%s' (%s): parameter '%s' %s", ename, e->type->name, p->name,
                    err.msg);
       return;
     case HZE_BOOL:
@@ -334,7 +355,7 @@ static void set_value(lua_State* L, hz_spec_elem* e, int k, const char* ename) {
       if (t != LUA_TSTRING) BAD("a string");
       int i = hzu_choice_index(p->choices, lua_tostring(L, -1));
       if (i < 0)
-        luaL_error(L, "element '%s' (%s): parameter '%s' must be one of %s, got '%s'", ename,
+        lfail(L, "element '%s' (%s): parameter '%s' must be one of %s, got '%s'", ename,
                    e->type->name, p->name, p->choices, lua_tostring(L, -1));
       v->num = i;
       break;
@@ -363,11 +384,11 @@ static void set_value(lua_State* L, hz_spec_elem* e, int k, const char* ename) {
       for (int i = 0; i < n; i++) {
         lua_geti(L, -1, i + 1);
         if (lua_type(L, -1) != LUA_TNUMBER)
-          luaL_error(L, "element '%s' (%s): parameter '%s'[%d] must be a number", ename,
+          lfail(L, "element '%s' (%s): parameter '%s'[%d] must be a number", ename,
                      e->type->name, p->name, i + 1);
         v->arr[i] = lua_tonumber(L, -1);
         if (hz_spec_check_range(p, v->arr[i], &err))
-          luaL_error(L, "element '%s' (%s): parameter '%s'[%d] %s", ename, e->type->name,
+          lfail(L, "element '%s' (%s): parameter '%s'[%d] %s", ename, e->type->name,
                      p->name, i + 1, err.msg);
         lua_pop(L, 1);
       }
@@ -390,7 +411,7 @@ static void set_value(lua_State* L, hz_spec_elem* e, int k, const char* ename) {
         lua_geti(L, -1, i + 1);
         const char* s = lua_tostring(L, -1);
         if (lua_type(L, -1) != LUA_TSTRING || !valid_name(s))
-          luaL_error(L, "element '%s' (%s): parameter '%s'[%d] must be a name", ename,
+          lfail(L, "element '%s' (%s): parameter '%s'[%d] must be a name", ename,
                      e->type->name, p->name, i + 1);
         v->strs[i] = hzu_strdup(s);
         lua_pop(L, 1);
@@ -406,7 +427,7 @@ static int l_element(lua_State* L) {
   const hze_type* type = lua_touserdata(L, lua_upvalueindex(1));
   loader* ld = get_loader(L);
   if (!lua_istable(L, 1))
-    luaL_error(L, "%s: expects a table of parameters: %s{ ... }", type->name, type->name);
+    lfail(L, "%s: expects a table of parameters: %s{ ... }", type->name, type->name);
   lua_settop(L, 1);
   char autoname[96];
   lua_getfield(L, 1, "name");
@@ -415,15 +436,15 @@ static int l_element(lua_State* L) {
     snprintf(autoname, sizeof autoname, "%s_%d", type->name, ++ld->auto_id);
     name = autoname;
   } else if (lua_type(L, -1) != LUA_TSTRING || !valid_name(name)) {
-    luaL_error(L, "%s: 'name' must be letters, digits, '_' or '-'", type->name);
+    lfail(L, "%s: 'name' must be letters, digits, '_' or '-'", type->name);
   }
   char* src = caller_src(L);
   hz_spec_elem* e = hz_spec_add_element(ld->spec, type, name, src);
   free(src);
-  if (!e) luaL_error(L, "out of memory");
+  if (!e) lfail(L, "out of memory");
   lua_pushnil(L);
   while (lua_next(L, 1)) { /* stack: tbl name key value */
-    if (lua_type(L, -2) != LUA_TSTRING) luaL_error(L, "%s: keys must be names", type->name);
+    if (lua_type(L, -2) != LUA_TSTRING) lfail(L, "%s: keys must be names", type->name);
     const char* k = lua_tostring(L, -2);
     if (strcmp(k, "name") == 0) {
       lua_pop(L, 1);
@@ -438,7 +459,7 @@ static int l_element(lua_State* L) {
         if (i) strncat(known, ", ", sizeof known - strlen(known) - 1);
         strncat(known, type->params[i].name, sizeof known - strlen(known) - 1);
       }
-      luaL_error(L, "element '%s' (%s): unknown parameter '%s' (known: %s)", name, type->name, k,
+      lfail(L, "element '%s' (%s): unknown parameter '%s' (known: %s)", name, type->name, k,
                  known);
     }
     set_value(L, e, idx, name);
@@ -446,7 +467,7 @@ static int l_element(lua_State* L) {
   }
   for (int i = 0; i < type->nparam; i++)
     if ((type->params[i].flags & HZE_REQUIRED) && !e->val[i].set)
-      luaL_error(L, "element '%s' (%s): parameter '%s' is required (%s)", name, type->name,
+      lfail(L, "element '%s' (%s): parameter '%s' is required (%s)", name, type->name,
                  type->params[i].name, type->params[i].doc ? type->params[i].doc : "");
   push_handle(L, name, type->name);
   return 1;
@@ -456,7 +477,7 @@ static int l_element(lua_State* L) {
 static int l_element_generic(lua_State* L) {
   const char* tn = luaL_checkstring(L, 1);
   const hze_type* type = hz_find_type(tn);
-  if (!type) luaL_error(L, "unknown element type '%s'", tn);
+  if (!type) lfail(L, "unknown element type '%s'", tn);
   lua_pushlightuserdata(L, (void*)type);
   lua_pushcclosure(L, l_element, 1);
   lua_pushvalue(L, 2);
@@ -492,21 +513,21 @@ static int l_channel(lua_State* L) {
       c.target = hzu_strdup("");
       c.name = hzu_strdup(name ? name : "energy");
     } else if (!!dof == !!el) {
-      luaL_error(L, "channel: give exactly one of 'dof' and 'element' (or quantity = \"energy\")");
+      lfail(L, "channel: give exactly one of 'dof' and 'element' (or quantity = \"energy\")");
     } else if (dof) {
       lua_getfield(L, 1, "quantity");
       const char* q = luaL_optstring(L, -1, "displacement");
       int k = hzu_choice_index("displacement|velocity|acceleration", q);
       if (k < 0) k = hzu_choice_index("disp|vel|acc", q);
       if (k < 0)
-        luaL_error(L, "channel: quantity must be displacement, velocity or acceleration, got '%s'", q);
+        lfail(L, "channel: quantity must be displacement, velocity or acceleration, got '%s'", q);
       c.kind = k;
       c.target = hzu_strdup(dof);
       c.name = hzu_strdup(name ? name : dof);
     } else {
       lua_getfield(L, 1, "output");
       const char* o = lua_tostring(L, -1);
-      if (!o) luaL_error(L, "channel: an element channel needs 'output'");
+      if (!o) lfail(L, "channel: an element channel needs 'output'");
       c.kind = HZ_CHAN_ELEMENT;
       c.target = hzu_strdup(el);
       c.output = hzu_strdup(o);
@@ -515,7 +536,7 @@ static int l_channel(lua_State* L) {
   }
   c.src = caller_src(L);
   if (hzu_reserve(&s->chan, &s->capchan, s->nchan + 1, sizeof *s->chan))
-    luaL_error(L, "out of memory");
+    lfail(L, "out of memory");
   s->chan[s->nchan++] = c;
   return 0;
 }
@@ -527,7 +548,7 @@ static int l_initial(lua_State* L) {
   check_keys(L, 1, "initial", keys);
   lua_getfield(L, 1, "dof");
   const char* dof = ref_string(L, -1);
-  if (!dof) luaL_error(L, "initial: 'dof' (a DOF name) is required");
+  if (!dof) lfail(L, "initial: 'dof' (a DOF name) is required");
   hz_spec_init in;
   memset(&in, 0, sizeof in);
   lua_getfield(L, 1, "disp");
@@ -539,7 +560,7 @@ static int l_initial(lua_State* L) {
   in.dof = hzu_strdup(dof);
   in.src = caller_src(L);
   if (hzu_reserve(&s->init, &s->capinit, s->ninit + 1, sizeof *s->init))
-    luaL_error(L, "out of memory");
+    lfail(L, "out of memory");
   s->init[s->ninit++] = in;
   return 0;
 }
@@ -558,7 +579,7 @@ static int l_require(lua_State* L) {
     if (!(*c == '_' || *c == '.' || (*c >= '0' && *c <= '9') || (*c >= 'a' && *c <= 'z') ||
           (*c >= 'A' && *c <= 'Z')) ||
         (c[0] == '.' && (c[1] == '.' || c[1] == 0)) || name[0] == '.')
-      luaL_error(L, "require: '%s' is not a module name (letters, digits, '_', '.')", name);
+      lfail(L, "require: '%s' is not a module name (letters, digits, '_', '.')", name);
   lua_getfield(L, LUA_REGISTRYINDEX, "hertz.loaded");
   lua_getfield(L, -1, name);
   if (!lua_isnil(L, -1)) return 1;
@@ -571,7 +592,7 @@ static int l_require(lua_State* L) {
   snprintf(path, sizeof path, "%s/lib/%s.lua", ld->root, rel);
   FILE* f = fopen(path, "r");
   if (!f)
-    luaL_error(L, "require: no module '%s' in the model library (%s/lib/)", name, ld->root);
+    lfail(L, "require: no module '%s' in the model library (%s/lib/)", name, ld->root);
   fclose(f);
   if (luaL_loadfilex(L, path, "t") != LUA_OK) lua_error(L);
   /* modules share the model's sandboxed globals */
@@ -608,6 +629,24 @@ static int l_print(lua_State* L) {
   }
   fputc('\n', stderr);
   return 0;
+}
+
+/* Reading an undefined global is an error: a typo in an element type, or a library the sandbox
+ * does not offer (os, io), says so instead of failing later on a nil. */
+static int strict_index(lua_State* L) {
+  const char* k = lua_tostring(L, 2);
+  static const char* banned[] = {"os", "io", "debug", "package", "dofile", "loadfile",
+                                 "collectgarbage", NULL};
+  for (int i = 0; k && banned[i]; i++)
+    if (strcmp(k, banned[i]) == 0)
+      return lfail(L, "'%s' is not available: model files run in a sandbox (no os, io, "
+                        "debug, package; require only from the model library)", k);
+  char known[512] = "";
+  for (int i = 0; i < hz_type_count(); i++) {
+    if (i) strncat(known, ", ", sizeof known - strlen(known) - 1);
+    strncat(known, hz_type_at(i)->name, sizeof known - strlen(known) - 1);
+  }
+  return lfail(L, "'%s' is not defined (element types: %s)", k ? k : "?", known);
 }
 
 static void open_sandbox(lua_State* L) {
@@ -660,6 +699,12 @@ static void open_sandbox(lua_State* L) {
     lua_pushcclosure(L, l_element, 1);
     lua_setglobal(L, t->name);
   }
+  lua_pushglobaltable(L);
+  lua_newtable(L);
+  lua_pushcfunction(L, strict_index);
+  lua_setfield(L, -2, "__index");
+  lua_setmetatable(L, -2);
+  lua_pop(L, 1);
 }
 
 static int msgh(lua_State* L) {
@@ -728,6 +773,12 @@ hz_spec* hz_load_lua(const char* path, const hz_override* sets, int nset, hz_err
   lua_pushcfunction(L, msgh);
   int rc = luaL_loadfilex(L, path, "t");
   if (rc == LUA_OK) rc = lua_pcall(L, 0, 0, 1);
+  if (rc == LUA_ERRMEM) {
+    hzu_error(err, HZ_ERR_INPUT, "%s: the model exceeded its memory limit (%u MiB)", path,
+              HZ_LUA_MEMORY_LIMIT >> 20);
+    lua_close(L);
+    goto fail;
+  }
   if (rc != LUA_OK) {
     const char* msg = lua_tostring(L, -1);
     hzu_error(err, HZ_ERR_INPUT, "%s", msg ? msg : "error in model");

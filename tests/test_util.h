@@ -37,12 +37,12 @@ static int hzt_passed, hzt_failed;
       printf("  ok  %-52s %.9g (want %.9g)\n", what, g_, w_);                                   \
   } while (0)
 
-static int hzt_finish(void) {
+static inline int hzt_finish(void) {
   printf("%d passed, %d failed\n", hzt_passed, hzt_failed);
   return hzt_failed ? 1 : 0;
 }
 
-static char* hzt_path(const char* rel) {
+static inline char* hzt_path(const char* rel) {
   static char buf[8][1024];
   static int k;
   char* b = buf[k++ % 8];
@@ -51,7 +51,7 @@ static char* hzt_path(const char* rel) {
 }
 
 /* Load and compile a model; aborts the test (exit 1) with the message if that fails. */
-static hz_model* hzt_model(const char* rel, const hz_override* sets, int nset) {
+static inline hz_model* hzt_model(const char* rel, const hz_override* sets, int nset) {
   hz_error err = {0};
   hz_spec* s = hz_load_lua(hzt_path(rel), sets, nset, &err);
   hz_model* m = s ? hz_compile(s, &err) : NULL;
@@ -70,7 +70,7 @@ typedef struct hzt_series {
   double* v; /* n x nchan */
 } hzt_series;
 
-static int hzt_collect(void* user, double t, const double* chan, int nchan) {
+static inline int hzt_collect(void* user, double t, const double* chan, int nchan) {
   hzt_series* s = user;
   if (s->n == s->cap) {
     s->cap = s->cap ? 2 * s->cap : 1024;
@@ -84,16 +84,16 @@ static int hzt_collect(void* user, double t, const double* chan, int nchan) {
   return 0;
 }
 
-static void hzt_series_free(hzt_series* s) {
+static inline void hzt_series_free(hzt_series* s) {
   free(s->t);
   free(s->v);
   memset(s, 0, sizeof *s);
 }
 
-static double hzt_at(const hzt_series* s, long i, int c) { return s->v[i * s->nchan + c]; }
+static inline double hzt_at(const hzt_series* s, long i, int c) { return s->v[i * s->nchan + c]; }
 
 /* Run m with o, collecting every channel; aborts on failure. */
-static hzt_series hzt_run(const hz_model* m, const hz_options* o) {
+static inline hzt_series hzt_run(const hz_model* m, const hz_options* o) {
   hzt_series s = {0};
   hz_error err = {0};
   hz_data* d = hz_data_new(m, &err);
@@ -105,7 +105,7 @@ static hzt_series hzt_run(const hz_model* m, const hz_options* o) {
   return s;
 }
 
-static int hzt_channel(const hz_model* m, const char* name) {
+static inline int hzt_channel(const hz_model* m, const char* name) {
   for (int k = 0; k < m->nchan; k++)
     if (strcmp(m->chan_name[k], name) == 0) return k;
   fprintf(stderr, "FAIL: model %s has no channel %s\n", m->name, name);
@@ -113,7 +113,7 @@ static int hzt_channel(const hz_model* m, const char* name) {
 }
 
 /* Times of upward zero crossings of channel c, linearly interpolated; returns the count. */
-static int hzt_up_crossings(const hzt_series* s, int c, double* out, int max) {
+static inline int hzt_up_crossings(const hzt_series* s, int c, double* out, int max) {
   int n = 0;
   for (long i = 1; i < s->n && n < max; i++) {
     double a = hzt_at(s, i - 1, c), b = hzt_at(s, i, c);
@@ -123,7 +123,7 @@ static int hzt_up_crossings(const hzt_series* s, int c, double* out, int max) {
 }
 
 /* Mean period from upward zero crossings. */
-static double hzt_period(const hzt_series* s, int c) {
+static inline double hzt_period(const hzt_series* s, int c) {
   double tz[4096];
   int n = hzt_up_crossings(s, c, tz, 4096);
   return n >= 2 ? (tz[n - 1] - tz[0]) / (n - 1) : NAN;

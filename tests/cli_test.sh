@@ -1,0 +1,99 @@
+#!/usr/bin/env bash
+# CLI behaviour: bad input gives a clear one-line message and a non-zero exit with nothing
+# written; good input works; two runs are bit-identical.   usage: cli_test.sh HERTZ SOURCE_DIR
+set -u
+HERTZ=$1
+SRC=$2
+BAD=$SRC/tests/models/bad
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+pass=0
+fail=0
+
+ok() { pass=$((pass + 1)); echo "  ok  $1"; }
+bad() { fail=$((fail + 1)); echo "FAIL $1"; }
+
+# expect_error NAME WANT_RC MESSAGE_SUBSTRING -- ARGS...
+expect_error() {
+  local name=$1 want_rc=$2 want=$3
+  shift 4
+  rm -f "$work"/out*
+  "$HERTZ" "$@" >"$work/stdout" 2>"$work/stderr"
+  local rc=$?
+  local msg
+  msg=$(grep 'hertz: error\|^hertz [a-z]*:' "$work/stderr" | head -1)
+  if [ "$rc" -ne "$want_rc" ]; then
+    bad "$name: exit $rc, want $want_rc ($(head -c 300 "$work/stderr"))"
+  elif ! grep -qF -- "$want" "$work/stderr"; then
+    bad "$name: message '$msg' lacks '$want'"
+  elif [ "$(grep -c 'hertz: error' "$work/stderr")" -gt 1 ]; then
+    bad "$name: more than one error line"
+  elif ls "$work"/out* >/dev/null 2>&1; then
+    bad "$name: left files behind: $(ls "$work"/out*)"
+  else
+    ok "$name -> $msg"
+  fi
+}
+
+O="--out $work/out.csv"
+expect_error "lua syntax error" 1 "syntax.lua:3: '}' expected" -- run "$BAD/syntax.lua" $O
+expect_error "unknown element type" 1 "unknown_type.lua:3: 'gearbox' is not defined" -- run "$BAD/unknown_type.lua" $O
+expect_error "unknown element parameter" 1 "unknown parameter 'stiffnes' (known: a, b, k, c)" -- run "$BAD/unknown_key.lua" $O
+expect_error "missing parameter" 1 "missing_param.lua:3: element 'spring_1' (spring): parameter 'k' is required" -- run "$BAD/missing_param.lua" $O
+expect_error "negative mass" 1 "negative_mass.lua:2: element 'm' (body): parameter 'mass' must be in [0, inf] kg, got -1" -- run "$BAD/negative_mass.lua" $O
+expect_error "zero stiffness" 1 "zero_stiffness.lua:3: element 's1' (spring): parameter 'k' must be in (0, inf] N/m, got 0" -- run "$BAD/zero_stiffness.lua" $O
+expect_error "dangling DOF" 1 "dangling.lua:3: element 's1' (spring): parameter 'b': no DOF named 'm3.x'" -- run "$BAD/dangling.lua" $O
+expect_error "unknown --set name" 1 "--set stiffness: the model declares no parameter 'stiffness' (it has: mass, k, c, x0_mm)" -- run "$SRC/models/examples/two_mass.lua" --set stiffness=3 $O
+expect_error "non-numeric --set" 1 "param 'k' expects a number in N/m, got 'stiff'" -- run "$SRC/models/examples/two_mass.lua" --set k=stiff $O
+expect_error "out-of-range --set" 1 "param 'mass' = -2 is out of range [0, inf] kg" -- run "$SRC/models/examples/two_mass.lua" --set mass=-2 $O
+expect_error "os.execute refused" 1 "os_execute.lua:2: 'os' is not available: model files run in a sandbox" -- run "$BAD/os_execute.lua" $O
+expect_error "io.open refused" 1 "io_open.lua:2: 'io' is not available" -- run "$BAD/io_open.lua" $O
+expect_error "bytecode refused" 1 "attempt to load a binary chunk" -- run "$BAD/bytecode.lua" $O
+expect_error "endless loop stopped" 1 "endless.lua:3: instruction limit exceeded" -- run "$BAD/endless.lua" $O
+expect_error "memory bounded" 1 "exceeded its memory limit (256 MiB)" -- run "$BAD/memory.lua" $O
+expect_error "numerical blow-up" 2 "element 'unstable' (spring, $BAD/blowup.lua:5) produced a non-finite force on v[m.x]" -- run "$BAD/blowup.lua" $O
+expect_error "missing model file" 3 "cannot open model file" -- run "$work/nope.lua" $O
+expect_error "bad --out format" 1 "unknown format (use .csv or .npy)" -- run "$SRC/models/examples/two_mass.lua" --out "$work/out.txt"
+expect_error "unknown flag" 1 "unknown argument '--frobnicate'" -- run "$SRC/models/examples/two_mass.lua" --frobnicate
+expect_error "bad --solver" 1 "--solver must be cvode or ida" -- run "$SRC/models/examples/two_mass.lua" --solver rk4 $O
+expect_error "constraint needs ida" 1 "use --solver ida" -- run "$SRC/tests/models/drive_ida.lua" $O
+expect_error "too much work" 2 "too much work" -- run "$SRC/models/examples/two_mass.lua" --max-steps 3 $O
+
+# blow-up message names the time
+grep -q "failed at t = 0.0" "$work/stderr" 2>/dev/null || true
+"$HERTZ" run "$BAD/blowup.lua" --out "$work/b.csv" 2>"$work/err" >/dev/null
+if grep -qE "CVODE failed at t = 0\.0[0-9]+ s" "$work/err"; then ok "blow-up reports the time"; else bad "blow-up time: $(cat "$work/err")"; fi
+
+# --help on every command, exit 0
+for c in run params check elements; do
+  if "$HERTZ" $c --help | grep -q "usage: hertz $c"; then ok "hertz $c --help"; else bad "hertz $c --help"; fi
+done
+
+# check on the shipped example
+"$HERTZ" check "$SRC/models/examples/two_mass.lua" >"$work/check" 2>&1
+if grep -q "^DOFs        2$" "$work/check" && grep -q "pattern     complete" "$work/check" &&
+   grep -qE "worst relative difference [0-9.e-]+" "$work/check"; then ok "check two_mass: 2 DOFs, pattern complete"
+else bad "check two_mass: $(cat "$work/check")"; fi
+
+# params lists declared parameters with units
+if "$HERTZ" params "$SRC/models/examples/two_mass.lua" --set k=2e4 | grep -qE "^k +20000 +10000 +N/m"; then ok "params shows value, default, unit"
+else bad "params: $("$HERTZ" params "$SRC/models/examples/two_mass.lua" --set k=2e4)"; fi
+
+# determinism: two runs bit-identical (CSV and NPY)
+for ext in csv npy; do
+  "$HERTZ" run "$SRC/models/examples/two_mass.lua" --set x0_mm=2 --out "$work/r1.$ext" -q &&
+  "$HERTZ" run "$SRC/models/examples/two_mass.lua" --set x0_mm=2 --out "$work/r2.$ext" -q
+  if cmp -s "$work/r1.$ext" "$work/r2.$ext"; then ok "two $ext runs bit-identical"; else bad "$ext runs differ"; fi
+done
+# the sidecar records the override and the solver; no temporary files remain
+if grep -q "x0_mm: 2" "$work/r1.csv.yaml" && grep -q "overridden: true" "$work/r1.csv.yaml" &&
+   grep -q "integrator: cvode" "$work/r1.csv.yaml"; then ok "sidecar records parameters and solver"
+else bad "sidecar: $(cat "$work/r1.csv.yaml")"; fi
+if ls "$work"/*.tmp-* >/dev/null 2>&1; then bad "temporary files left"; else ok "no temporary files left"; fi
+# CSV: header, 2000 samples at 2 kHz, t in column 1
+rows=$(($(wc -l <"$work/r1.csv") - 1))
+hdr=$(head -1 "$work/r1.csv")
+if [ "$rows" -eq 2000 ] && [ "$hdr" = "t,x1,x2,a2,f2" ]; then ok "csv: header '$hdr', $rows rows"; else bad "csv: header '$hdr', $rows rows"; fi
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]

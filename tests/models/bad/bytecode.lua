@@ -1,0 +1,3 @@
+model "bytecode"
+local f, msg = load(string.char(27) .. "Lua")
+error(msg, 0)

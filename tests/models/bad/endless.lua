@@ -1,0 +1,3 @@
+model "loop"
+local i = 0
+while true do i = i + 1 end

@@ -1,0 +1,2 @@
+model "io"
+local f = io.open("/etc/passwd")

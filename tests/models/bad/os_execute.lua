@@ -1,0 +1,2 @@
+model "os"
+os.execute("touch /tmp/hertz_pwned")
