@@ -18,6 +18,7 @@ endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3)
 
 # SUNDIALS (Debian 12: 6.4.1; 7.x adds sundials_core) and SuiteSparse KLU, by library name.
 set(HERTZ_SUNDIALS_LIBS)
@@ -44,7 +45,7 @@ target_include_directories(hertz_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_compile_definitions(hertz_core PRIVATE _DEFAULT_SOURCE)
 target_include_directories(hertz_core PRIVATE ${SUNDIALS_INCLUDE_DIR})
 target_link_libraries(hertz_core PUBLIC ${HERTZ_SUNDIALS_LIBS} ${KLU_LIBRARY} PkgConfig::LUA
-                      PkgConfig::YAML m)
+                      PkgConfig::YAML PkgConfig::FFTW m)
 
 # --- the command-line tool --------------------------------------------------------------------
 file(GLOB HERTZ_CLI_SOURCES CONFIGURE_DEPENDS engine/cli*.c)

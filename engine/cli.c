@@ -358,6 +358,8 @@ static const char* MAIN_HELP =
     "  run MODEL.lua      integrate a model and write its channels and a YAML sidecar\n"
     "  params MODEL.lua   list the model's declared parameters\n"
     "  check MODEL.lua    validate a model: sizes, sparsity, analytic vs finite-difference Jacobian\n"
+    "  freqs MODEL.lua    characteristic frequencies of every bearing and mesh at the operating speed\n"
+    "  analyze FILE       statistics, spectrum, envelope spectrum at the characteristic frequencies\n"
     "  elements           list the element types and their parameters\n"
     "  --version          print the version\n";
 

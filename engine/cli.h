@@ -25,7 +25,9 @@ int hz_cli_model_flag(hz_cli_model* cm, const char* cmd, int argc, char** argv, 
 int hz_cli_load(hz_cli_model* cm, const char* cmd, hz_error* err);
 void hz_cli_unload(hz_cli_model* cm);
 
-/* Commands added by later files (cli_*.c) register here. */
-#define HZ_CLI_EXTRA_COMMANDS {NULL, NULL}
+/* Commands in their own files (cli_*.c). */
+int hz_cmd_freqs(int argc, char** argv);
+int hz_cmd_analyze(int argc, char** argv);
+#define HZ_CLI_EXTRA_COMMANDS {"freqs", hz_cmd_freqs}, {"analyze", hz_cmd_analyze}
 
 #endif

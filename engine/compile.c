@@ -46,6 +46,11 @@ const double* hze_reals(const hze_build* b, int p, int* n) {
   return b->se->val[p].arr;
 }
 
+const double* hze_records(const hze_build* b, int p, int* n) {
+  *n = b->se->val[p].arr ? b->se->val[p].n : 0;
+  return b->se->val[p].arr;
+}
+
 const char* hze_string_at(const hze_build* b, int p, int i, int* n) {
   const hz_value* v = &b->se->val[p];
   *n = v->strs ? v->n : 0;

@@ -394,6 +394,70 @@ static void set_value(lua_State* L, hz_spec_elem* e, int k, const char* ename) {
       }
       break;
     }
+    case HZE_RECORDS: {
+      if (t != LUA_TTABLE) BAD("a list of tables");
+      int n = (int)luaL_len(L, -1), nf = p->nfields;
+      free(v->arr);
+      v->arr = calloc((size_t)(n * nf > 0 ? n * nf : 1), sizeof *v->arr);
+      v->n = n;
+      for (int i = 0; i < n; i++) {
+        lua_geti(L, -1, i + 1);
+        if (!lua_istable(L, -1))
+          lfail(L, "element '%s' (%s): parameter '%s'[%d] must be a table", ename, e->type->name,
+                p->name, i + 1);
+        int rec = lua_gettop(L);
+        /* unknown keys */
+        lua_pushnil(L);
+        while (lua_next(L, rec)) {
+          lua_pop(L, 1);
+          const char* key = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "?";
+          int found = 0;
+          for (int f = 0; f < nf; f++) found |= strcmp(p->fields[f].name, key) == 0;
+          if (!found) {
+            char known[256] = "";
+            for (int f = 0; f < nf; f++) {
+              if (f) strncat(known, ", ", sizeof known - strlen(known) - 1);
+              strncat(known, p->fields[f].name, sizeof known - strlen(known) - 1);
+            }
+            lfail(L, "element '%s' (%s): parameter '%s'[%d]: unknown field '%s' (known: %s)",
+                  ename, e->type->name, p->name, i + 1, key, known);
+          }
+        }
+        for (int f = 0; f < nf; f++) {
+          const hze_param* fp = &p->fields[f];
+          double x = fp->def;
+          lua_getfield(L, rec, fp->name);
+          int ft = lua_type(L, -1);
+          if (ft == LUA_TNIL) {
+            if (fp->flags & HZE_REQUIRED)
+              lfail(L, "element '%s' (%s): parameter '%s'[%d]: field '%s' is required (%s)", ename,
+                    e->type->name, p->name, i + 1, fp->name, fp->doc ? fp->doc : "");
+          } else if (fp->kind == HZE_ENUM) {
+            x = ft == LUA_TSTRING ? hzu_choice_index(fp->choices, lua_tostring(L, -1)) : -1;
+            if (x < 0)
+              lfail(L, "element '%s' (%s): parameter '%s'[%d]: field '%s' must be one of %s",
+                    ename, e->type->name, p->name, i + 1, fp->name, fp->choices);
+          } else if (fp->kind == HZE_BOOL) {
+            if (ft != LUA_TBOOLEAN)
+              lfail(L, "element '%s' (%s): parameter '%s'[%d]: field '%s' must be true or false",
+                    ename, e->type->name, p->name, i + 1, fp->name);
+            x = lua_toboolean(L, -1);
+          } else {
+            if (ft != LUA_TNUMBER)
+              lfail(L, "element '%s' (%s): parameter '%s'[%d]: field '%s' must be a number",
+                    ename, e->type->name, p->name, i + 1, fp->name);
+            x = lua_tonumber(L, -1);
+            if (hz_spec_check_range(fp, x, &err))
+              lfail(L, "element '%s' (%s): parameter '%s'[%d]: field '%s' %s", ename,
+                    e->type->name, p->name, i + 1, fp->name, err.msg);
+          }
+          v->arr[i * nf + f] = x;
+          lua_pop(L, 1);
+        }
+        lua_pop(L, 1);
+      }
+      break;
+    }
     case HZE_STRINGS: {
       if (t == LUA_TSTRING) {
         lua_newtable(L);
@@ -714,18 +778,25 @@ static int msgh(lua_State* L) {
 }
 
 static void find_root(loader* ld, const char* path) {
-  char dir[4096];
+  char dir[3900];
   snprintf(dir, sizeof dir, "%s", path);
   char* slash = strrchr(dir, '/');
   if (slash) *slash = 0;
   else snprintf(dir, sizeof dir, ".");
   char probe[4200];
-  char cur[4096];
+  char cur[4000];
   snprintf(cur, sizeof cur, "%s", dir);
+  /* the nearest ancestor with a lib/ folder is the model tree; one with models/lib/ (the
+   * project's checkout, e.g. for tests/models) lends its models/ tree */
   for (int up = 0; up < 4; up++) {
     snprintf(probe, sizeof probe, "%s/lib", cur);
     if (is_dir(probe)) {
       snprintf(ld->root, sizeof ld->root, "%s", cur);
+      return;
+    }
+    snprintf(probe, sizeof probe, "%s/models/lib", cur);
+    if (is_dir(probe)) {
+      snprintf(ld->root, sizeof ld->root, "%s/models", cur);
       return;
     }
     size_t n = strlen(cur);

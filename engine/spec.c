@@ -97,8 +97,9 @@ int hz_spec_check_range(const hze_param* p, double v, hz_error* err) {
   if (below || above) {
     const char* lo = (p->flags & HZE_MIN_EXCLUSIVE) ? "(" : "[";
     const char* hi = (p->flags & HZE_MAX_EXCLUSIVE) ? ")" : "]";
-    return hzu_error(err, HZ_ERR_INPUT, "must be in %s%g, %g%s %s, got %.6g", lo, p->min, p->max,
-                     hi, p->unit && *p->unit ? p->unit : "", v);
+    int unit = p->unit && *p->unit;
+    return hzu_error(err, HZ_ERR_INPUT, "must be in %s%g, %g%s%s%s, got %.6g", lo, p->min, p->max,
+                     hi, unit ? " " : "", unit ? p->unit : "", v);
   }
   if (p->kind == HZE_INT && v != floor(v))
     return hzu_error(err, HZ_ERR_INPUT, "must be an integer, got %.6g", v);

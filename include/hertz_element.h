@@ -47,7 +47,9 @@ typedef enum hze_param_kind {
   HZE_DOF,   /* the name of a DOF ("pinion.theta"), or "ground" when HZE_MAY_BE_GROUND */
   HZE_BODY,  /* the name of a body; the element binds its sub-DOFs ("<body>.x") */
   HZE_REALS, /* an array of numbers */
-  HZE_STRINGS /* an array of words (e.g. the DOF names a body creates) */
+  HZE_STRINGS, /* an array of words (e.g. the DOF names a body creates) */
+  HZE_RECORDS  /* a list of tables, each checked against `fields` (REAL/INT/BOOL/ENUM only);
+                  read back as n x nfields doubles, enums as their index */
 } hze_param_kind;
 
 /* hze_param.flags */
@@ -65,6 +67,8 @@ typedef struct hze_param {
   unsigned flags;
   const char* choices;  /* HZE_ENUM: words separated by '|', the first is index 0 */
   const char* doc;      /* one line for `hertz params` and the docs */
+  const struct hze_param* fields; /* HZE_RECORDS: the fields of one record */
+  int nfields;
 } hze_param;
 
 /* ---- the state an element sees ---------------------------------------------------------- */
@@ -107,6 +111,8 @@ int hze_bool(const hze_build* b, int param);
 int hze_enum(const hze_build* b, int param);
 const double* hze_reals(const hze_build* b, int param, int* n);
 const char* hze_string_at(const hze_build* b, int param, int i, int* n); /* HZE_STRINGS */
+/* HZE_RECORDS: *n records of nfields doubles each, row-major (NULL when none). */
+const double* hze_records(const hze_build* b, int param, int* n);
 int hze_is_set(const hze_build* b, int param); /* 1 if the model gave it explicitly */
 const char* hze_name(const hze_build* b);      /* the element's instance name */
 

@@ -11,3 +11,4 @@ hertz_test(test_linear)
 
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:hertz> ${PROJECT_SOURCE_DIR})
 hertz_test(test_jacobian)
+hertz_test(test_ball_bearing)

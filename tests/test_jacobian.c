@@ -31,7 +31,7 @@ typedef struct bad_spring {
   double k, c;
 } bad_spring;
 static const hze_param bad_params[] = {
-    {"a", HZE_DOF, "", 0, 0, 0, HZE_REQUIRED, NULL, "DOF"},
+    {"a", HZE_DOF, "", 0, 0, 0, HZE_REQUIRED, NULL, "DOF", NULL, 0},
 };
 static int bad_declare(hze_build* b, void** impl) {
   bad_spring* s = calloc(1, sizeof *s);

@@ -1,0 +1,468 @@
+/*
+ * ball_bearing.c — deep-groove ball bearing with radial clearance, Hertzian ball contacts and
+ * localized defects (physics.md 3).
+ *
+ * Between an inner-race body and an outer-race body (x, y each; the outer may be ground).  Ball i
+ * sits at phi_i = (omega_c/omega_s) theta_s + phi0 + 2 pi i / Nb, with theta_s the rotation of
+ * the shaft that carries the inner race, read from the state (physics.md 3.2), so run-up, speed
+ * fluctuation and the gear's opposite sense of rotation need nothing special.  Its deflection is
+ *     delta_i = (xs - xh) cos phi_i + (ys - yh) sin phi_i - c/2 - Delta_i        (3.3)
+ * and it pushes with Q_i = K delta_i^1.5 + C d(delta_i)/dt while delta_i > 0, clipped at Q_i >= 0.
+ * (fx, fy) = sum Q_i (cos phi_i, sin phi_i) acts on the outer race, the opposite on the inner.
+ *
+ * K comes from the geometry (Harris: ellipticity from the curvature difference via complete
+ * elliptic integrals; or Hamrock-Brewe closed forms), inner and outer contacts in series (3.1);
+ * or it is given.  C is a linearised contact damping, C = 2 zeta sqrt(m_ball k_lin) with
+ * k_lin = 1.5 K sqrt(delta0) — the seed's C = 2 zeta m K has no consistent units (3.3).
+ *
+ * Defects (3.4): a pit of width Wd and depth H on the outer race (fixed at its angle), the inner
+ * race (at its angle + theta_s), or one ball (meets the outer race when its spin angle points
+ * outward and the inner race half a turn later: 2 x BSF).  While a ball is over the pit its
+ * deflection drops by Delta = min(H, rb - sqrt(rb^2 - (Wd/2)^2)), optionally corrected for the
+ * race curvature (the chord's sagitta: about -18 % on the outer race, +28 % on the inner, for a
+ * 6304).  Profiles: `rect`, the seed's step; `halfsine`, Delta cos(pi s / 2h) across the pit,
+ * continuous and kinder to an implicit integrator.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hertz_element.h"
+
+#define MAX_DEFECTS 16
+
+enum { D_RACE, D_WIDTH, D_DEPTH, D_ANGLE, D_PROFILE, D_BALL, D_NFIELD };
+enum { RACE_OUTER, RACE_INNER, RACE_BALL };
+enum { PROFILE_RECT, PROFILE_HALFSINE };
+
+static const hze_param defect_fields[D_NFIELD] = {
+    [D_RACE] = {"race", HZE_ENUM, "", 0, 0, 0, HZE_REQUIRED, "outer|inner|ball", "where the pit is"},
+    [D_WIDTH] = {"width", HZE_REAL, "m", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL,
+                 "circumferential width Wd"},
+    [D_DEPTH] = {"depth", HZE_REAL, "m", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL,
+                 "depth H"},
+    [D_ANGLE] = {"angle", HZE_REAL, "rad", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
+                 "centre: outer race, fixed; inner race, at t = 0 (turns with the shaft); ball, spin phase"},
+    [D_PROFILE] = {"profile", HZE_ENUM, "", 0, 0, 0, 0, "rect|halfsine",
+                   "drop across the pit: step (the seed's) or half-sine"},
+    [D_BALL] = {"ball", HZE_INT, "", 1, 1, 1000, 0, NULL, "which ball (ball defects), 1-based"},
+};
+
+enum {
+  P_INNER, P_OUTER, P_SHAFT, P_SPEED, P_NB, P_DB, P_DM, P_ALPHA, P_FI, P_FO, P_CLEARANCE,
+  P_METHOD, P_K, P_E, P_NU, P_RHO, P_ZETA, P_DELTA0, P_C, P_CLIP, P_PHASE, P_DEFECTS, P_CURVATURE,
+  NPARAM
+};
+
+static const hze_param params[NPARAM] = {
+    [P_INNER] = {"inner", HZE_BODY, "", 0, 0, 0, HZE_REQUIRED, NULL, "inner-race body (x, y)"},
+    [P_OUTER] = {"outer", HZE_BODY, "", 0, 0, 0, HZE_MAY_BE_GROUND, NULL,
+                 "outer-race body (x, y), or ground"},
+    [P_SHAFT] = {"shaft", HZE_DOF, "", 0, 0, 0, HZE_MAY_BE_GROUND, NULL,
+                 "rotation carrying the inner race; omitted: the shaft turns at `speed`"},
+    [P_SPEED] = {"speed", HZE_REAL, "rad/s", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
+                 "shaft speed when no `shaft` DOF is given"},
+    [P_NB] = {"n_balls", HZE_INT, "", 0, 1, 200, HZE_REQUIRED, NULL, "number of balls Nb"},
+    [P_DB] = {"ball_diameter", HZE_REAL, "m", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE,
+              NULL, "ball diameter db"},
+    [P_DM] = {"pitch_diameter", HZE_REAL, "m", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE,
+              NULL, "pitch diameter dm"},
+    [P_ALPHA] = {"contact_angle", HZE_REAL, "rad", 0, 0, 1.5, 0, NULL, "contact angle (0: deep groove)"},
+    [P_FI] = {"fi", HZE_REAL, "", 0.52, 0.5, 1.0, HZE_MIN_EXCLUSIVE, NULL,
+              "inner groove curvature factor (groove radius / db)"},
+    [P_FO] = {"fo", HZE_REAL, "", 0.52, 0.5, 1.0, HZE_MIN_EXCLUSIVE, NULL,
+              "outer groove curvature factor"},
+    [P_CLEARANCE] = {"clearance", HZE_REAL, "m", 0, 0, 1e-3, 0, NULL, "diametral clearance c"},
+    [P_METHOD] = {"stiffness", HZE_ENUM, "", 0, 0, 0, 0, "harris|hamrock_brewe|given",
+                  "how K is found"},
+    [P_K] = {"k_contact", HZE_REAL, "N/m^1.5", 0, 0, HUGE_VAL, HZE_MIN_EXCLUSIVE, NULL,
+             "combined ball stiffness K (stiffness = \"given\")"},
+    [P_E] = {"E", HZE_REAL, "Pa", 206e9, 0, HUGE_VAL, HZE_MIN_EXCLUSIVE, NULL, "Young's modulus"},
+    [P_NU] = {"nu", HZE_REAL, "", 0.3, 0, 0.5, HZE_MAX_EXCLUSIVE, NULL, "Poisson's ratio"},
+    [P_RHO] = {"density", HZE_REAL, "kg/m^3", 7850, 0, HUGE_VAL, HZE_MIN_EXCLUSIVE, NULL,
+               "ball density (ball mass for the damping)"},
+    [P_ZETA] = {"zeta", HZE_REAL, "", 0.05, 0, 10, 0, NULL, "contact damping ratio at delta0"},
+    [P_DELTA0] = {"delta0", HZE_REAL, "m", 5e-6, 0, 1e-3, HZE_MIN_EXCLUSIVE, NULL,
+                  "reference deflection for the linearised damping"},
+    [P_C] = {"c_contact", HZE_REAL, "N*s/m", 0, 0, HUGE_VAL, 0, NULL,
+             "contact damping per ball, overrides zeta when given"},
+    [P_CLIP] = {"clip", HZE_BOOL, "", 1, 0, 1, 0, NULL,
+                "clip Q >= 0: a contact pushes, never pulls"},
+    [P_PHASE] = {"cage_phase", HZE_REAL, "rad", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
+                 "angle of ball 1 at theta_s = 0"},
+    [P_DEFECTS] = {"defects", HZE_RECORDS, "", 0, 0, 0, 0, NULL,
+                   "localized defects: {race=, width=, depth=, angle=, profile=, ball=}",
+                   defect_fields, D_NFIELD},
+    [P_CURVATURE] = {"race_curvature", HZE_BOOL, "", 0, 0, 1, 0, NULL,
+                     "correct the drop for the race's curvature (outer smaller, inner larger)"},
+};
+
+typedef struct defect {
+  int race, profile, ball;
+  double half;  /* angular half-width on the race (or ball) */
+  double drop;  /* Delta, m */
+  double angle;
+} defect;
+
+typedef struct bearing {
+  int xi, yi, xo, yo, th; /* local DOFs; xo/yo HZE_GROUND, th -1 when absent */
+  int nloc;
+  int nb, clip;
+  double db, dm, gamma, half_clear;
+  double cage;   /* omega_cage / omega_shaft */
+  double spin;   /* ball spin relative to the cage per shaft radian, (dm/2db)(1 - gamma^2) */
+  double k, c, phase, speed;
+  double ki, ko; /* inner and outer contact stiffness (metadata) */
+  int ndef;
+  defect def[MAX_DEFECTS];
+} bearing;
+
+/* ---- contact stiffness (physics.md 3.1) ------------------------------------------------- */
+
+/* complete elliptic integrals of parameter m (K(m), E(m)) by the arithmetic-geometric mean */
+static void ellip(double m, double* K, double* E) {
+  double a = 1.0, b = sqrt(1.0 - m), c2sum = 0.5 * m, pow2 = 0.5;
+  for (int i = 0; i < 40 && fabs(a - b) > 1e-16 * a; i++) {
+    double an = 0.5 * (a + b), cn = 0.5 * (a - b);
+    b = sqrt(a * b);
+    a = an;
+    pow2 *= 2.0;
+    c2sum += pow2 * cn * cn;
+  }
+  *K = M_PI / (2.0 * a);
+  *E = *K * (1.0 - c2sum);
+}
+
+/* Harris: solve F(rho) = [(k^2+1)E - 2K] / [(k^2-1)E] for the ellipticity k, then
+ * K_contact = [2 sqrt2 E / (3 (1 - nu^2))] (sum rho)^-1/2 (delta*)^-3/2 */
+static double harris(double sum_rho, double f_rho, double E, double nu) {
+  double lo = 1.0 + 1e-9, hi = 200.0;
+  for (int it = 0; it < 200; it++) {
+    double kap = 0.5 * (lo + hi), K, Ee;
+    ellip(1.0 - 1.0 / (kap * kap), &K, &Ee);
+    double F = ((kap * kap + 1.0) * Ee - 2.0 * K) / ((kap * kap - 1.0) * Ee);
+    if (F < f_rho) lo = kap;
+    else hi = kap;
+  }
+  double kap = 0.5 * (lo + hi), K, Ee;
+  ellip(1.0 - 1.0 / (kap * kap), &K, &Ee);
+  double dstar = (2.0 * K / M_PI) * cbrt(M_PI / (2.0 * kap * kap * Ee));
+  return (2.0 * M_SQRT2 * E / (3.0 * (1.0 - nu * nu))) / sqrt(sum_rho) / pow(dstar, 1.5);
+}
+
+/* Hamrock & Brewe 1983 closed forms */
+static double hamrock_brewe(double rx, double ry, double E, double nu) {
+  double kap = 1.0339 * pow(ry / rx, 0.636);
+  double ee = 1.0003 + 0.5968 * rx / ry;
+  double ff = 1.5277 + 0.6023 * log(ry / rx);
+  double R = 1.0 / (1.0 / rx + 1.0 / ry);
+  return M_PI * kap * (E / (1.0 - nu * nu)) * sqrt(R * ee / (4.5 * ff * ff * ff));
+}
+
+/* Exposed for tests and `hertz freqs`: ki, ko and the series combination. */
+double hze_ball_bearing_stiffness(double db, double dm, double alpha, double fi, double fo,
+                                  double E, double nu, int method, double* ki, double* ko);
+double hze_ball_bearing_stiffness(double db, double dm, double alpha, double fi, double fo,
+                                  double E, double nu, int method, double* ki, double* ko) {
+  double g = db * cos(alpha) / dm;
+  if (method == 1) {
+    double ry_i = fi * db / (2 * fi - 1), ry_o = fo * db / (2 * fo - 1);
+    *ki = hamrock_brewe(db * (1 - g) / 2, ry_i, E, nu);
+    *ko = hamrock_brewe(db * (1 + g) / 2, ry_o, E, nu);
+  } else {
+    double si = (4 - 1 / fi + 2 * g / (1 - g)) / db, so = (4 - 1 / fo - 2 * g / (1 + g)) / db;
+    double Fi = (1 / fi + 2 * g / (1 - g)) / (4 - 1 / fi + 2 * g / (1 - g));
+    double Fo = (1 / fo - 2 * g / (1 + g)) / (4 - 1 / fo - 2 * g / (1 + g));
+    *ki = harris(si, Fi, E, nu);
+    *ko = harris(so, Fo, E, nu);
+  }
+  return pow(pow(1 / *ki, 2.0 / 3.0) + pow(1 / *ko, 2.0 / 3.0), -1.5);
+}
+
+/* ---- declare ------------------------------------------------------------------------------ */
+
+static int check(hze_build* b) {
+  double db = hze_real(b, P_DB), dm = hze_real(b, P_DM);
+  if (!(db < dm))
+    return hze_fail(b, P_DB, "%g m is not smaller than the pitch diameter %g m", db, dm);
+  if (hze_enum(b, P_METHOD) == 2 && !hze_is_set(b, P_K))
+    return hze_fail(b, P_K, "is required when stiffness = \"given\"");
+  int n;
+  const double* d = hze_records(b, P_DEFECTS, &n);
+  if (n > MAX_DEFECTS) return hze_fail(b, P_DEFECTS, "at most %d defects, got %d", MAX_DEFECTS, n);
+  for (int i = 0; i < n; i++) {
+    const double* r = d + i * D_NFIELD;
+    int race = (int)r[D_RACE];
+    double circ = M_PI * (race == RACE_OUTER ? dm + db : race == RACE_INNER ? dm - db : db);
+    if (r[D_WIDTH] >= circ)
+      return hze_fail(b, P_DEFECTS, "defect %d: width %g m is not smaller than the %s circumference %g m",
+                      i + 1, r[D_WIDTH], race == RACE_BALL ? "ball" : "race", circ);
+    if (race == RACE_BALL && r[D_BALL] > hze_int(b, P_NB))
+      return hze_fail(b, P_DEFECTS, "defect %d: ball %d, but the bearing has %d balls", i + 1,
+                      (int)r[D_BALL], hze_int(b, P_NB));
+  }
+  return 0;
+}
+
+static int declare(hze_build* b, void** impl) {
+  bearing* s = calloc(1, sizeof *s);
+  if (!s) return hze_fail(b, -1, "out of memory");
+  *impl = s;
+  s->xi = hze_bind_dof(b, P_INNER, "x", HZE_FORCED);
+  s->yi = hze_bind_dof(b, P_INNER, "y", HZE_FORCED);
+  s->xo = hze_bind_dof(b, P_OUTER, "x", HZE_FORCED);
+  s->yo = hze_bind_dof(b, P_OUTER, "y", HZE_FORCED);
+  s->th = hze_bind_dof(b, P_SHAFT, NULL, HZE_READ);
+  if (s->xi < 0 || s->yi < 0 || s->xo == -2 || s->yo == -2 || s->th == -2) return 1;
+  if (s->th >= 0 && hze_dof_kind_of(b, s->th) != HZE_ANGLE)
+    return hze_fail(b, P_SHAFT, "must be a rotation");
+  s->nloc = 2 + (s->xo >= 0) + (s->yo >= 0) + (s->th >= 0);
+  s->nb = hze_int(b, P_NB);
+  s->db = hze_real(b, P_DB);
+  s->dm = hze_real(b, P_DM);
+  s->gamma = s->db * cos(hze_real(b, P_ALPHA)) / s->dm;
+  s->half_clear = 0.5 * hze_real(b, P_CLEARANCE);
+  s->cage = 0.5 * (1 - s->gamma);
+  s->spin = (s->dm / (2 * s->db)) * (1 - s->gamma * s->gamma);
+  s->phase = hze_real(b, P_PHASE);
+  s->speed = hze_real(b, P_SPEED);
+  s->clip = hze_bool(b, P_CLIP);
+  int method = hze_enum(b, P_METHOD);
+  double E = hze_real(b, P_E), nu = hze_real(b, P_NU);
+  if (method == 2) {
+    s->k = hze_real(b, P_K);
+  } else {
+    s->k = hze_ball_bearing_stiffness(s->db, s->dm, hze_real(b, P_ALPHA), hze_real(b, P_FI),
+                                      hze_real(b, P_FO), E, nu, method, &s->ki, &s->ko);
+  }
+  if (hze_is_set(b, P_C)) {
+    s->c = hze_real(b, P_C);
+  } else {
+    double mb = hze_real(b, P_RHO) * M_PI * pow(s->db, 3) / 6.0;
+    double klin = 1.5 * s->k * sqrt(hze_real(b, P_DELTA0));
+    s->c = 2.0 * hze_real(b, P_ZETA) * sqrt(mb * klin);
+  }
+  int n;
+  const double* d = hze_records(b, P_DEFECTS, &n);
+  int curv = hze_bool(b, P_CURVATURE);
+  double rb = 0.5 * s->db;
+  for (int i = 0; i < n; i++) {
+    const double* r = d + i * D_NFIELD;
+    defect* df = &s->def[s->ndef++];
+    df->race = (int)r[D_RACE];
+    df->profile = (int)r[D_PROFILE];
+    df->ball = (int)r[D_BALL] - 1;
+    df->angle = r[D_ANGLE];
+    double w = r[D_WIDTH], hw = 0.5 * w;
+    double race_d = df->race == RACE_OUTER ? s->dm + s->db : df->race == RACE_INNER ? s->dm - s->db : s->db;
+    df->half = w / race_d;
+    /* the ball's sagitta over the chord; physics.md 3.4 (db/2, not H/2) */
+    double drop = hw < rb ? rb - sqrt(rb * rb - hw * hw) : rb;
+    if (curv && df->race != RACE_BALL) {
+      double R = 0.5 * race_d, sag = hw < R ? R - sqrt(R * R - hw * hw) : R;
+      drop += df->race == RACE_OUTER ? -sag : sag;
+    }
+    df->drop = fmin(r[D_DEPTH], fmax(drop, 0.0));
+  }
+  hze_output(b, "fx", "N");
+  hze_output(b, "fy", "N");
+  hze_output(b, "balls_in_contact", "");
+  hze_output(b, "max_ball_load", "N");
+  hze_output(b, "balls_on_defect", "");
+  return 0;
+}
+
+/* ---- per-ball kinematics ------------------------------------------------------------------- */
+
+static double wrap(double a) { return a - 2.0 * M_PI * floor((a + M_PI) / (2.0 * M_PI)); }
+
+static double shaft_angle(const bearing* s, const hze_eval* ev) {
+  return s->th >= 0 ? ev->q[s->th] : s->speed * ev->t;
+}
+
+/* Total defect drop of ball i at shaft angle th, and its derivative with respect to th. */
+static double defect_drop(const bearing* s, int i, double phi, double th, double* dth) {
+  double sum = 0.0;
+  *dth = 0.0;
+  for (int k = 0; k < s->ndef; k++) {
+    const defect* d = &s->def[k];
+    double off[2], rate;
+    int noff = 1;
+    if (d->race == RACE_OUTER) {
+      off[0] = wrap(phi - d->angle);
+      rate = s->cage;
+    } else if (d->race == RACE_INNER) {
+      off[0] = wrap(phi - d->angle - th);
+      rate = s->cage - 1.0;
+    } else {
+      if (i != d->ball) continue;
+      double psi = s->spin * th + d->angle; /* spin phase of the pit on the ball */
+      off[0] = wrap(psi);                    /* facing the outer race */
+      off[1] = wrap(psi - M_PI);             /* facing the inner race */
+      noff = 2;
+      rate = s->spin;
+    }
+    for (int j = 0; j < noff; j++) {
+      double x = off[j];
+      if (fabs(x) > d->half) continue;
+      if (d->profile == PROFILE_RECT) {
+        sum += d->drop;
+      } else {
+        double a = 0.5 * M_PI / d->half;
+        sum += d->drop * cos(a * x);
+        *dth -= d->drop * a * sin(a * x) * rate;
+      }
+    }
+  }
+  return sum;
+}
+
+typedef struct ball {
+  double c, s, delta, ddelta_dth, rate, drate_dth, q;
+  int loaded;
+} ball;
+
+static double loc(const double* x, int i) { return i >= 0 ? x[i] : 0.0; }
+
+static void ball_state(const bearing* s, const hze_eval* ev, int i, ball* b) {
+  double th = shaft_angle(s, ev);
+  double phi = s->cage * th + s->phase + 2.0 * M_PI * i / s->nb;
+  double dx = ev->q[s->xi] - loc(ev->q, s->xo), dy = ev->q[s->yi] - loc(ev->q, s->yo);
+  double dvx = ev->v[s->xi] - loc(ev->v, s->xo), dvy = ev->v[s->yi] - loc(ev->v, s->yo);
+  double dd;
+  b->c = cos(phi);
+  b->s = sin(phi);
+  b->delta = dx * b->c + dy * b->s - s->half_clear - defect_drop(s, i, phi, th, &dd);
+  b->ddelta_dth = s->cage * (-dx * b->s + dy * b->c) - dd;
+  b->rate = dvx * b->c + dvy * b->s; /* the term from dphi/dt is neglected (3.3) */
+  b->drate_dth = s->cage * (-dvx * b->s + dvy * b->c);
+  b->loaded = 0;
+  b->q = 0.0;
+  if (b->delta > 0) {
+    b->q = s->k * b->delta * sqrt(b->delta) + s->c * b->rate;
+    b->loaded = !s->clip || b->q > 0;
+    if (!b->loaded) b->q = 0.0;
+  }
+}
+
+static void forces(const void* impl, const hze_eval* ev, double* f, double* g) {
+  (void)g;
+  const bearing* s = impl;
+  double fx = 0, fy = 0;
+  for (int i = 0; i < s->nb; i++) {
+    ball b;
+    ball_state(s, ev, i, &b);
+    fx += b.q * b.c;
+    fy += b.q * b.s;
+  }
+  f[s->xi] -= fx;
+  f[s->yi] -= fy;
+  if (s->xo >= 0) f[s->xo] += fx;
+  if (s->yo >= 0) f[s->yo] += fy;
+}
+
+static void jacobian(const void* impl, const hze_eval* ev, hze_jac* jac) {
+  const bearing* s = impl;
+  const int n = s->nloc;
+  const int rows[4] = {s->xi, s->yi, s->xo, s->yo};
+  const double rsign[4] = {-1, -1, 1, 1};
+  const int cols[5] = {s->xi, s->yi, s->xo, s->yo, s->th};
+  for (int i = 0; i < s->nb; i++) {
+    ball b;
+    ball_state(s, ev, i, &b);
+    if (!b.loaded) continue;
+    double kq = 1.5 * s->k * sqrt(b.delta);
+    double dq[5] = {kq * b.c, kq * b.s, -kq * b.c, -kq * b.s,
+                    kq * b.ddelta_dth + s->c * b.drate_dth};
+    double dv[5] = {s->c * b.c, s->c * b.s, -s->c * b.c, -s->c * b.s, 0.0};
+    double dir[4] = {b.c, b.s, b.c, b.s};
+    double ddir[4] = {-b.s * s->cage, b.c * s->cage, -b.s * s->cage, b.c * s->cage};
+    for (int r = 0; r < 4; r++) {
+      if (rows[r] < 0) continue;
+      double* jq = jac->dfdq + rows[r] * n;
+      double* jv = jac->dfdv + rows[r] * n;
+      for (int c = 0; c < 5; c++) {
+        if (cols[c] < 0) continue;
+        jq[cols[c]] += rsign[r] * (dir[r] * dq[c] + (c == 4 ? b.q * ddir[r] : 0.0));
+        jv[cols[c]] += rsign[r] * dir[r] * dv[c];
+      }
+    }
+  }
+}
+
+static void outputs(const void* impl, const hze_eval* ev, double* out) {
+  const bearing* s = impl;
+  double fx = 0, fy = 0, qmax = 0, th = shaft_angle(s, ev), dd;
+  int nc = 0, on = 0;
+  for (int i = 0; i < s->nb; i++) {
+    ball b;
+    ball_state(s, ev, i, &b);
+    fx += b.q * b.c;
+    fy += b.q * b.s;
+    nc += b.q > 0;
+    qmax = fmax(qmax, b.q);
+    double phi = s->cage * th + s->phase + 2.0 * M_PI * i / s->nb;
+    on += defect_drop(s, i, phi, th, &dd) > 0;
+  }
+  out[0] = fx;
+  out[1] = fy;
+  out[2] = nc;
+  out[3] = qmax;
+  out[4] = on; /* kinematic: whatever the load, for labels and pass counting */
+}
+
+/* 2/5 K delta^2.5 per loaded ball: conservative while the ball angles are frozen (physics.md 7) */
+static double energy(const void* impl, const hze_eval* ev) {
+  const bearing* s = impl;
+  double e = 0;
+  for (int i = 0; i < s->nb; i++) {
+    ball b;
+    ball_state(s, ev, i, &b);
+    if (b.delta > 0) e += 0.4 * s->k * b.delta * b.delta * sqrt(b.delta);
+  }
+  return e;
+}
+
+/* Characteristic frequencies at the run's mean shaft speed (physics.md 3.5). */
+static void metadata(const void* impl, const hze_eval* ev, hze_meta* m) {
+  const bearing* s = impl;
+  double w = s->th >= 0 ? ev->v[s->th] : s->speed;
+  double fr = fabs(w) / (2 * M_PI), g = s->gamma;
+  hze_meta_real(m, "fr", fr, "Hz");
+  hze_meta_real(m, "FTF", 0.5 * fr * (1 - g), "Hz");
+  hze_meta_real(m, "BPFO", 0.5 * s->nb * fr * (1 - g), "Hz");
+  hze_meta_real(m, "BPFI", 0.5 * s->nb * fr * (1 + g), "Hz");
+  hze_meta_real(m, "BSF", s->dm * fr / (2 * s->db) * (1 - g * g), "Hz");
+  hze_meta_real(m, "2BSF", s->dm * fr / s->db * (1 - g * g), "Hz");
+  hze_meta_real(m, "k_contact", s->k, "N/m^1.5");
+  hze_meta_real(m, "c_contact", s->c, "N*s/m");
+  static const char* races[] = {"outer", "inner", "ball"};
+  static const char* profiles[] = {"rect", "halfsine"};
+  char buf[512] = "";
+  for (int k = 0; k < s->ndef; k++) {
+    char one[128];
+    snprintf(one, sizeof one, "%s%s width-angle %.4g deg, drop %.4g um, at %.4g deg, %s", k ? "; " : "",
+             races[s->def[k].race], 2 * s->def[k].half * 180 / M_PI, s->def[k].drop * 1e6,
+             s->def[k].angle * 180 / M_PI, profiles[s->def[k].profile]);
+    strncat(buf, one, sizeof buf - strlen(buf) - 1);
+  }
+  hze_meta_text(m, "defects", s->ndef ? buf : "none");
+}
+
+const hze_type hze_ball_bearing_type = {
+    .abi_version = HZE_ABI_VERSION,
+    .name = "ball_bearing",
+    .doc = "Deep-groove ball bearing: Hertzian ball contacts with clearance, cage kinematics from "
+           "the shaft angle, localized defects on the races or a ball.",
+    .params = params,
+    .nparam = NPARAM,
+    .check = check,
+    .declare = declare,
+    .destroy = free,
+    .forces = forces,
+    .jacobian = jacobian,
+    .outputs = outputs,
+    .energy = energy,
+    .metadata = metadata,
+};

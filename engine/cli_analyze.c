@@ -1,0 +1,197 @@
+/*
+ * cli_analyze.c — `hertz analyze FILE --channel NAME [--band LO:HI] [--json]`.
+ *
+ * Reads a run's data (CSV or NPY) and its sidecar, and reports: RMS, peak, crest factor and
+ * kurtosis; the strongest lines of the amplitude and envelope spectra; the envelope amplitude at
+ * every characteristic frequency in the sidecar (and its harmonics), each also as a ratio to the
+ * envelope spectrum's median; and the sidebands around each GMF harmonic.
+ */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <yaml.h>
+
+#include "cli.h"
+#include "hertz_analysis.h"
+#include "run_file.h"
+
+typedef struct freq {
+  char elem[64], key[24];
+  double hz;
+} freq;
+
+/* elements -> <name> -> metadata -> <key> -> {value, unit: Hz} */
+static int sidecar_freqs(const char* path, freq* out, int max) {
+  FILE* f = fopen(path, "rb");
+  if (!f) return 0;
+  yaml_parser_t p;
+  yaml_document_t doc;
+  yaml_parser_initialize(&p);
+  yaml_parser_set_input_file(&p, f);
+  int n = 0;
+  if (!yaml_parser_load(&p, &doc)) goto done;
+  yaml_node_t* root = yaml_document_get_root_node(&doc);
+  if (!root || root->type != YAML_MAPPING_NODE) goto free_doc;
+  yaml_node_t* elems = hz_yaml_get(&doc, root, "elements");
+  if (!elems || elems->type != YAML_MAPPING_NODE) goto free_doc;
+  for (yaml_node_pair_t* e = elems->data.mapping.pairs.start; e < elems->data.mapping.pairs.top; e++) {
+    yaml_node_t* name = yaml_document_get_node(&doc, e->key);
+    yaml_node_t* meta = hz_yaml_get(&doc, yaml_document_get_node(&doc, e->value), "metadata");
+    if (!meta || meta->type != YAML_MAPPING_NODE) continue;
+    for (yaml_node_pair_t* kv = meta->data.mapping.pairs.start; kv < meta->data.mapping.pairs.top; kv++) {
+      yaml_node_t* key = yaml_document_get_node(&doc, kv->key);
+      yaml_node_t* val = yaml_document_get_node(&doc, kv->value);
+      yaml_node_t* unit = hz_yaml_get(&doc, val, "unit");
+      yaml_node_t* v = hz_yaml_get(&doc, val, "value");
+      if (!unit || !v || strcmp((char*)unit->data.scalar.value, "Hz") != 0 || n == max) continue;
+      snprintf(out[n].elem, sizeof out[n].elem, "%s", (char*)name->data.scalar.value);
+      snprintf(out[n].key, sizeof out[n].key, "%s", (char*)key->data.scalar.value);
+      out[n].hz = strtod((char*)v->data.scalar.value, NULL);
+      n++;
+    }
+  }
+free_doc:
+  yaml_document_delete(&doc);
+done:
+  yaml_parser_delete(&p);
+  fclose(f);
+  return n;
+}
+
+typedef struct line {
+  double f, a;
+} line;
+
+/* the k strongest local maxima of a spectrum above fmin */
+static int top_lines(const hz_spectrum* s, double fmin, line* out, int k) {
+  int n = 0;
+  for (int i = 2; i + 1 < s->nbin; i++) {
+    double a = s->amp[i];
+    if (i * s->df < fmin || a <= s->amp[i - 1] || a < s->amp[i + 1]) continue;
+    int pos = n < k ? n++ : k;
+    if (pos == k && a <= out[k - 1].a) continue;
+    if (pos == k) pos = k - 1;
+    while (pos > 0 && out[pos - 1].a < a) {
+      out[pos] = out[pos - 1];
+      pos--;
+    }
+    out[pos].f = i * s->df;
+    out[pos].a = a;
+  }
+  return n;
+}
+
+static const char* HELP =
+    "usage: hertz analyze FILE.csv|FILE.npy --channel NAME [--band LO:HI] [--harmonics N] [--json]\n"
+    "\n"
+    "Statistics (RMS, peak, crest factor, kurtosis), the strongest spectrum and envelope lines,\n"
+    "the envelope amplitude at each characteristic frequency of the run (from FILE.yaml) and its\n"
+    "harmonics with their ratio to the envelope spectrum's median, and the sidebands around each\n"
+    "GMF harmonic.  --band is the envelope's band-pass in Hz (default 1500:2000, the paper's).\n";
+
+int hz_cmd_analyze(int argc, char** argv) {
+  const char* file = NULL;
+  const char* chan = NULL;
+  double lo = 1500, hi = 2000;
+  int json = 0, nharm = 3;
+  for (int i = 2; i < argc; i++) {
+    const char* a = argv[i];
+    if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) return fputs(HELP, stdout), 0;
+    if (strcmp(a, "--channel") == 0 && i + 1 < argc) chan = argv[++i];
+    else if (strcmp(a, "--band") == 0 && i + 1 < argc) {
+      if (sscanf(argv[++i], "%lf:%lf", &lo, &hi) != 2 || !(lo >= 0 && hi > lo))
+        return hz_cli_usage_error("analyze", "--band expects LO:HI in Hz, got '%s'", argv[i]);
+    } else if (strcmp(a, "--harmonics") == 0 && i + 1 < argc) nharm = atoi(argv[++i]);
+    else if (strcmp(a, "--json") == 0) json = 1;
+    else if (a[0] != '-' && !file) file = a;
+    else return hz_cli_usage_error("analyze", "unknown argument '%s'", a);
+  }
+  if (!file || !chan) return hz_cli_usage_error("analyze", "needs FILE and --channel%s", "");
+  hz_error err = {0};
+  hz_run_file rf;
+  if (hz_run_file_read(file, &rf, &err)) return hz_cli_fail(&err);
+  int c = hz_run_file_column(&rf, chan);
+  if (c < 0) {
+    fprintf(stderr, "hertz: error: %s has no channel '%s'\n", file, chan);
+    hz_run_file_free(&rf);
+    return 1;
+  }
+  double* x = malloc((size_t)rf.nrow * sizeof *x);
+  for (long i = 0; i < rf.nrow; i++) x[i] = rf.v[i * rf.ncol + c];
+  double fs = rf.nrow > 1 ? 1.0 / (rf.v[rf.ncol] - rf.v[0]) : 1.0;
+  hz_signal_stats st;
+  hz_signal_statistics(x, rf.nrow, &st);
+  hz_spectrum sp, env;
+  if (hz_amplitude_spectrum(x, rf.nrow, fs, &sp) || hz_envelope_spectrum(x, rf.nrow, fs, lo, hi, &env)) {
+    fprintf(stderr, "hertz: error: %s: too few samples to analyse\n", file);
+    free(x);
+    hz_run_file_free(&rf);
+    return 1;
+  }
+  double med = hz_spectrum_median(&env, 0);
+  char side[4200];
+  snprintf(side, sizeof side, "%s.yaml", file);
+  freq fr[64];
+  int nf = sidecar_freqs(side, fr, 64);
+  line ls[10], le[10];
+  int nls = top_lines(&sp, 1.0, ls, 10), nle = top_lines(&env, 1.0, le, 10);
+
+  if (json) printf("{\"file\": \"%s\", \"channel\": \"%s\", \"samples\": %ld, \"fs\": %.10g, \"df\": %.10g,\n"
+                   " \"band\": [%g, %g],\n \"stats\": {\"rms\": %.10g, \"peak\": %.10g, \"crest\": %.10g, \"kurtosis\": %.10g, \"mean\": %.10g},\n",
+                   file, chan, rf.nrow, fs, sp.df, lo, hi, st.rms, st.peak, st.crest, st.kurtosis, st.mean);
+  else printf("%s: channel %s, %ld samples at %g Hz (resolution %.4g Hz), envelope band %g-%g Hz\n"
+              "  rms %.6g  peak %.6g  crest %.4g  kurtosis %.4g  (mean %.6g)\n",
+              file, chan, rf.nrow, fs, sp.df, lo, hi, st.rms, st.peak, st.crest, st.kurtosis, st.mean);
+  if (json) printf(" \"envelope_median\": %.10g,\n \"spectrum_lines\": [", med);
+  else printf("  strongest spectrum lines (Hz: amplitude):");
+  for (int i = 0; i < nls; i++) printf(json ? "%s[%.6g, %.6g]" : "%s %.2f: %.4g", i ? (json ? ", " : ",") : "", ls[i].f, ls[i].a);
+  if (json) printf("],\n \"envelope_lines\": [");
+  else printf("\n  strongest envelope lines:");
+  for (int i = 0; i < nle; i++) printf(json ? "%s[%.6g, %.6g]" : "%s %.2f: %.4g", i ? (json ? ", " : ",") : "", le[i].f, le[i].a);
+  if (json) printf("],\n \"characteristic\": [");
+  else printf("\n  envelope at characteristic frequencies (amplitude, ratio to median %.3g):\n", med);
+  int first = 1;
+  for (int k = 0; k < nf; k++) {
+    if (fr[k].hz <= 0) continue;
+    for (int h = 1; h <= nharm; h++) {
+      double at = 0, a = hz_spectrum_peak(&env, h * fr[k].hz, 1, &at);
+      if (json)
+        printf("%s\n  {\"element\": \"%s\", \"name\": \"%s\", \"harmonic\": %d, \"hz\": %.10g, \"found_hz\": %.10g, \"amplitude\": %.10g, \"ratio_to_median\": %.10g}",
+               first ? "" : ",", fr[k].elem, fr[k].key, h, h * fr[k].hz, at, a, med > 0 ? a / med : 0);
+      else
+        printf("    %-18s %-5s x%d %9.3f Hz: %-11.4g (x%.1f)\n", fr[k].elem, fr[k].key, h, h * fr[k].hz, a,
+               med > 0 ? a / med : 0);
+      first = 0;
+    }
+  }
+  /* sidebands around GMF harmonics: +-1..3 times every other characteristic frequency */
+  if (json) printf("\n ],\n \"sidebands\": [");
+  first = 1;
+  for (int k = 0; k < nf; k++) {
+    if (strcmp(fr[k].key, "GMF") != 0) continue;
+    if (!json) printf("  sidebands around GMF harmonics of %s (spectrum amplitude):\n", fr[k].elem);
+    for (int h = 1; h <= nharm; h++)
+      for (int j = 0; j < nf; j++) {
+        if (j == k || strcmp(fr[j].key, "GMF") == 0 || fr[j].hz <= 0) continue;
+        for (int sgn = -1; sgn <= 1; sgn += 2) {
+          double f0 = h * fr[k].hz + sgn * fr[j].hz, at = 0;
+          double a = hz_spectrum_peak(&sp, f0, 1, &at);
+          if (json)
+            printf("%s\n  {\"carrier\": %d, \"by\": \"%s.%s\", \"sign\": %d, \"hz\": %.10g, \"amplitude\": %.10g}",
+                   first ? "" : ",", h, fr[j].elem, fr[j].key, sgn, f0, a);
+          else if (sgn < 0 || 1)
+            printf("    %dxGMF %c %s.%s %9.3f Hz: %.4g\n", h, sgn < 0 ? '-' : '+', fr[j].elem, fr[j].key, f0, a);
+          first = 0;
+        }
+      }
+  }
+  if (json) printf("\n ]\n}\n");
+  free(x);
+  hz_spectrum_free(&sp);
+  hz_spectrum_free(&env);
+  hz_run_file_free(&rf);
+  return 0;
+}

@@ -1,0 +1,139 @@
+/*
+ * run_file.c — see run_file.h.  NPY files carry no names: they come from the sidecar's
+ * data.columns.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "internal.h"
+#include "run_file.h"
+
+yaml_node_t* hz_yaml_get(yaml_document_t* doc, yaml_node_t* map, const char* key) {
+  if (!map || map->type != YAML_MAPPING_NODE) return NULL;
+  for (yaml_node_pair_t* p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top; p++) {
+    yaml_node_t* k = yaml_document_get_node(doc, p->key);
+    if (k && k->type == YAML_SCALAR_NODE && strcmp((char*)k->data.scalar.value, key) == 0)
+      return yaml_document_get_node(doc, p->value);
+  }
+  return NULL;
+}
+
+void hz_run_file_free(hz_run_file* rf) {
+  for (int c = 0; c < rf->ncol; c++) free(rf->col[c]);
+  free(rf->col);
+  free(rf->v);
+  memset(rf, 0, sizeof *rf);
+}
+
+int hz_run_file_column(const hz_run_file* rf, const char* name) {
+  for (int c = 0; c < rf->ncol; c++)
+    if (strcmp(rf->col[c], name) == 0) return c;
+  return -1;
+}
+
+static int read_csv(FILE* f, const char* path, hz_run_file* rf, hz_error* err) {
+  char* line = NULL;
+  size_t cap = 0;
+  if (getline(&line, &cap, f) <= 0) {
+    free(line);
+    return hzu_error(err, HZ_ERR_IO, "%s: empty file", path);
+  }
+  line[strcspn(line, "\r\n")] = 0;
+  int ccap = 0;
+  for (char* tok = strtok(line, ","); tok; tok = strtok(NULL, ",")) {
+    if (hzu_reserve(&rf->col, &ccap, rf->ncol + 1, sizeof *rf->col)) break;
+    rf->col[rf->ncol++] = hzu_strdup(tok);
+  }
+  long vcap = 0;
+  while (getline(&line, &cap, f) > 0) {
+    if (rf->nrow == vcap) {
+      vcap = vcap ? 2 * vcap : 4096;
+      double* nv = realloc(rf->v, (size_t)vcap * (size_t)rf->ncol * sizeof *nv);
+      if (!nv) {
+        free(line);
+        return hzu_error(err, HZ_ERR_MEMORY, "out of memory reading %s", path);
+      }
+      rf->v = nv;
+    }
+    char* s = line;
+    for (int c = 0; c < rf->ncol; c++) {
+      char* end;
+      rf->v[rf->nrow * rf->ncol + c] = strtod(s, &end);
+      if (end == s) {
+        free(line);
+        return hzu_error(err, HZ_ERR_IO, "%s: row %ld, column %d is not a number", path,
+                         rf->nrow + 2, c + 1);
+      }
+      s = *end == ',' ? end + 1 : end;
+    }
+    rf->nrow++;
+  }
+  free(line);
+  return 0;
+}
+
+static int npy_columns(const char* path, hz_run_file* rf) {
+  char side[4200];
+  snprintf(side, sizeof side, "%s.yaml", path);
+  FILE* f = fopen(side, "rb");
+  rf->col = calloc((size_t)rf->ncol, sizeof *rf->col);
+  if (!rf->col) return -1;
+  if (f) {
+    yaml_parser_t p;
+    yaml_document_t doc;
+    yaml_parser_initialize(&p);
+    yaml_parser_set_input_file(&p, f);
+    if (yaml_parser_load(&p, &doc)) {
+      yaml_node_t* cols = hz_yaml_get(&doc, hz_yaml_get(&doc, yaml_document_get_root_node(&doc), "data"), "columns");
+      if (cols && cols->type == YAML_SEQUENCE_NODE) {
+        int c = 0;
+        for (yaml_node_item_t* it = cols->data.sequence.items.start;
+             it < cols->data.sequence.items.top && c < rf->ncol; it++, c++)
+          rf->col[c] = hzu_strdup((char*)yaml_document_get_node(&doc, *it)->data.scalar.value);
+      }
+      yaml_document_delete(&doc);
+    }
+    yaml_parser_delete(&p);
+    fclose(f);
+  }
+  for (int c = 0; c < rf->ncol; c++)
+    if (!rf->col[c]) rf->col[c] = c ? hzu_printf("col%d", c) : hzu_strdup("t");
+  return 0;
+}
+
+static int read_npy(FILE* f, const char* path, hz_run_file* rf, hz_error* err) {
+  unsigned char head[10];
+  if (fread(head, 1, 10, f) != 10 || head[0] != 0x93 || memcmp(head + 1, "NUMPY", 5) != 0)
+    return hzu_error(err, HZ_ERR_IO, "%s: not an NPY file", path);
+  int hl = head[8] | head[9] << 8;
+  char dict[4096];
+  if (hl >= (int)sizeof dict || fread(dict, 1, (size_t)hl, f) != (size_t)hl)
+    return hzu_error(err, HZ_ERR_IO, "%s: bad NPY header", path);
+  dict[hl] = 0;
+  long rows;
+  int cols;
+  char* shape = strstr(dict, "'shape': (");
+  if (!strstr(dict, "'<f8'") || !shape || sscanf(shape, "'shape': (%ld, %d)", &rows, &cols) != 2)
+    return hzu_error(err, HZ_ERR_IO, "%s: expected a 2-D float64 array", path);
+  rf->nrow = rows;
+  rf->ncol = cols;
+  rf->v = malloc((size_t)(rows * cols > 0 ? rows * cols : 1) * sizeof *rf->v);
+  if (!rf->v || fread(rf->v, sizeof *rf->v, (size_t)(rows * cols), f) != (size_t)(rows * cols))
+    return hzu_error(err, HZ_ERR_IO, "%s: truncated NPY data", path);
+  return npy_columns(path, rf) ? hzu_error(err, HZ_ERR_MEMORY, "out of memory") : 0;
+}
+
+int hz_run_file_read(const char* path, hz_run_file* rf, hz_error* err) {
+  memset(rf, 0, sizeof *rf);
+  FILE* f = fopen(path, "rb");
+  if (!f) return hzu_error(err, HZ_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
+  size_t n = strlen(path);
+  int rc = n > 4 && strcmp(path + n - 4, ".npy") == 0 ? read_npy(f, path, rf, err)
+                                                       : read_csv(f, path, rf, err);
+  fclose(f);
+  if (rc) hz_run_file_free(rf);
+  return rc;
+}

@@ -1,0 +1,26 @@
+/*
+ * run_file.h — reading back what `hertz run` wrote: a CSV or NPY data file with its columns
+ * (names from the CSV header or the sidecar), and a small libyaml document helper.
+ */
+#ifndef HZ_RUN_FILE_H
+#define HZ_RUN_FILE_H
+
+#include <yaml.h>
+
+#include "hertz.h"
+
+typedef struct hz_run_file {
+  long nrow;
+  int ncol;
+  char** col; /* (ncol) column names, col[0] = "t" */
+  double* v;  /* (nrow x ncol) */
+} hz_run_file;
+
+int hz_run_file_read(const char* path, hz_run_file* rf, hz_error* err);
+int hz_run_file_column(const hz_run_file* rf, const char* name); /* -1 if absent */
+void hz_run_file_free(hz_run_file* rf);
+
+/* The value node of `key` in mapping node `map`, or NULL. */
+yaml_node_t* hz_yaml_get(yaml_document_t* doc, yaml_node_t* map, const char* key);
+
+#endif
