@@ -360,6 +360,7 @@ static const char* MAIN_HELP =
     "  check MODEL.lua    validate a model: sizes, sparsity, analytic vs finite-difference Jacobian\n"
     "  freqs MODEL.lua    characteristic frequencies of every bearing and mesh at the operating speed\n"
     "  analyze FILE       statistics, spectrum, envelope spectrum at the characteristic frequencies\n"
+    "  tvms MODEL.lua     a gear mesh's time-varying mesh stiffness over a revolution, as CSV\n"
     "  elements           list the element types and their parameters\n"
     "  --version          print the version\n";
 

@@ -28,6 +28,8 @@ void hz_cli_unload(hz_cli_model* cm);
 /* Commands in their own files (cli_*.c). */
 int hz_cmd_freqs(int argc, char** argv);
 int hz_cmd_analyze(int argc, char** argv);
-#define HZ_CLI_EXTRA_COMMANDS {"freqs", hz_cmd_freqs}, {"analyze", hz_cmd_analyze}
+int hz_cmd_tvms(int argc, char** argv);
+#define HZ_CLI_EXTRA_COMMANDS \
+  {"freqs", hz_cmd_freqs}, {"analyze", hz_cmd_analyze}, {"tvms", hz_cmd_tvms}
 
 #endif

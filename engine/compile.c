@@ -171,6 +171,8 @@ void hze_add_mass(hze_build* b, int local, double mass) {
   b->c->m->dof_mass[b->loc[local]] += mass;
 }
 
+double hze_dof_mass(const hze_build* b, int local) { return b->c->m->dof_mass[b->loc[local]]; }
+
 hze_dof_kind hze_dof_kind_of(const hze_build* b, int local) {
   return (hze_dof_kind)b->c->m->dof_kind[b->loc[local]];
 }

@@ -73,7 +73,10 @@ int hz_jac_check(const hz_model* m, hz_data* d, double t, const double* y0, hz_j
   for (int c = 0; c < n; c++) {
     hz_state_kind kind = hz_state_kind_of(m, c);
     double sc = hz_atol_scale(kind);
-    double h = 1e-6 * (kind == HZ_KIND_ANGLE ? sc : fmax(fabs(y0[c]), sc));
+    /* angles: absolute steps (their magnitude grows with rotation); velocities: forces are
+     * nearly linear in them, so a larger step only cuts round-off */
+    int vel = kind == HZ_KIND_VELOCITY || kind == HZ_KIND_ANGULAR_VELOCITY;
+    double h = 1e-6 * (kind == HZ_KIND_ANGLE ? sc : fmax(fabs(y0[c]), vel ? 10 * sc : sc));
     y[c] = y0[c] + h;
     if (eval(m, d, t, y, yp, fp)) goto done;
     y[c] = y0[c] - h;

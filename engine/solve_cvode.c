@@ -118,10 +118,13 @@ int hz_run_cvode(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler*
   if (o->linsol == HZ_KLU) CVodeSetJacFn(mem, jac_sparse);
   else if (!o->fd_jacobian) CVodeSetJacFn(mem, jac_dense);
 
-  long ns = hz_sample_count(o);
+  /* settling is integrated in output-interval chunks too, so that --max-steps means the same
+   * (steps between two output times) whether or not the interval is recorded */
+  long ns = hz_sample_count(o), nsettle = (long)ceil(o->settle * o->fs - 1e-9);
   double t = 0.0, last_wall = 0.0;
-  for (long k = 0; k < ns && !rc; k++) {
-    double tk = hz_sample_time(o, k);
+  for (long k = -nsettle; k < ns && !rc; k++) {
+    double tk = k < 0 ? o->settle + (double)k / o->fs : hz_sample_time(o, k);
+    if (tk < 0) tk = 0;
     if (tk > t) {
       int flag = CVode(mem, tk, y, &t, CV_NORMAL);
       if (flag < 0) {
@@ -135,7 +138,7 @@ int hz_run_cvode(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler*
         break;
       }
     }
-    if (hz_sampler_take(s, tk, N_VGetArrayPointer(y))) {
+    if (k >= 0 && hz_sampler_take(s, tk, N_VGetArrayPointer(y))) {
       rc = d->fail.set ? (hz_explain_failure(m, d, "CVODE", 0, tk, NULL, NULL, err),
                           HZ_ERR_SOLVER)
                        : hzu_error(err, HZ_ERR_IO, "the sample callback stopped the run");

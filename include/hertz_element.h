@@ -128,6 +128,9 @@ int hze_bind_dof(hze_build* b, int param, const char* sub, int role);
 /* Add lumped mass to a bound DOF (e.g. a housing mass on an existing DOF). */
 void hze_add_mass(hze_build* b, int local, double mass);
 
+/* Mass (kg) or inertia (kg m^2) of a bound DOF as declared by the bodies so far. */
+double hze_dof_mass(const hze_build* b, int local);
+
 /* Kind of a bound DOF (translation or rotation), to validate what a model connects. */
 hze_dof_kind hze_dof_kind_of(const hze_build* b, int local);
 

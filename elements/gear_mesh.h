@@ -1,0 +1,50 @@
+/*
+ * gear_mesh.h — what the gear_mesh element exposes beyond the element API: its stiffness
+ * table (for `hertz tvms`) and the tooth-compliance routines (for the tests that check them
+ * against a direct beam integration).
+ */
+#ifndef HZ_GEAR_MESH_H
+#define HZ_GEAR_MESH_H
+
+/* One gear's involute geometry (physics.md 2.1, 2.4). */
+typedef struct hz_tooth {
+  int z;
+  double r, rb, ra, rf, rint;  /* pitch, base, addendum, root, bore radius */
+  double alpha2;               /* half tooth angle on the base circle */
+  double thetaf, hf;           /* fillet: root half angle, Rf / r_int */
+} hz_tooth;
+
+/* A spall on one tooth (physics.md 2.7): across the face Ws, depth h, along the profile between
+ * arc lengths s0 and s1 from the base circle. */
+typedef struct hz_spall {
+  double ws, h, s0, s1;
+  int exact; /* 1: exact reduced section; 0: the seed's (no offset terms) */
+} hz_spall;
+
+typedef struct hz_compliance {
+  double bending, shear, axial, fillet; /* 1/k of each, m/N */
+} hz_compliance;
+
+/* Compliances of one tooth with the contact at profile parameter alpha1 (physics.md 2.2-2.4).
+ * spall may be NULL.  fillet: 0 none, 1 Sainsot.  Returns 0, or -1 if a spalled section has no
+ * area left. */
+int hz_tooth_compliance(const hz_tooth* t, double alpha1, double E, double nu, double W,
+                        const hz_spall* spall, int fillet, hz_compliance* out);
+
+/* The mesh's table over its period, as `hertz tvms` prints it. */
+typedef struct hz_tvms {
+  int n;              /* table points */
+  int npair;          /* pair columns */
+  const double* angle;     /* (n) pinion angle, rad */
+  const double* k;         /* (n) total mesh stiffness, N/m */
+  const int* pairs;        /* (n) pairs in contact */
+  const double* kpair;     /* (n x npair) stiffness of the pair in its j-th mesh period */
+  double period;           /* mesh period, rad of pinion rotation */
+  double contact_ratio, k_mean, k_min, k_max;
+  double single_periods, double_periods; /* per mesh period, healthy */
+} hz_tvms;
+
+/* impl is a gear_mesh element's compiled data (hz_model.elem_impl). */
+void hz_gear_mesh_tvms(const void* impl, hz_tvms* out);
+
+#endif

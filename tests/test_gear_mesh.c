@@ -1,0 +1,302 @@
+/*
+ * test_gear_mesh.c — the gear_mesh element against physics.md 2 and 7: contact ratio and
+ * contact durations, stiffness band, fillet term, periodicity, spall dips, each compliance
+ * integral against a direct beam integration along the tooth, energy with frozen stiffness, FD
+ * Jacobians (in contact, at contact loss, in a spall, back flank, Lagrange term), static mesh
+ * force, clear errors.
+ */
+#include <unistd.h>
+
+#include "../elements/gear_mesh.h"
+#include "internal.h"
+#include "test_util.h"
+
+static hz_model* mesh_model(const hz_override* sets, int n) {
+  return hzt_model("tests/models/mesh_pair.lua", sets, n);
+}
+
+static int mesh_index(const hz_model* m) {
+  for (int i = 0; i < m->nelem; i++)
+    if (strcmp(m->elem_type[i]->name, "gear_mesh") == 0) return i;
+  return -1;
+}
+
+static hz_tvms tvms_of(const hz_model* m) {
+  hz_tvms t;
+  hz_gear_mesh_tvms(m->elem_impl[mesh_index(m)], &t);
+  return t;
+}
+
+static void test_contact_ratio(void) {
+  int pairs[4][2] = {{23, 84}, {20, 40}, {30, 30}, {18, 60}};
+  for (int i = 0; i < 4; i++) {
+    char a[16], b[16];
+    snprintf(a, sizeof a, "%d", pairs[i][0]);
+    snprintf(b, sizeof b, "%d", pairs[i][1]);
+    hz_override sets[2] = {{"z1", a}, {"z2", b}};
+    hz_model* m = mesh_model(sets, 2);
+    hz_tvms t = tvms_of(m);
+    /* closed form, physics.md 2.1 */
+    double mm = 1.5e-3, a0 = 20 * M_PI / 180;
+    double r1 = mm * pairs[i][0] / 2, r2 = mm * pairs[i][1] / 2;
+    double rb1 = r1 * cos(a0), rb2 = r2 * cos(a0), ra1 = r1 + mm, ra2 = r2 + mm;
+    double eps = (sqrt(ra1 * ra1 - rb1 * rb1) + sqrt(ra2 * ra2 - rb2 * rb2) - (r1 + r2) * sin(a0)) /
+                 (M_PI * mm * cos(a0));
+    char what[64];
+    snprintf(what, sizeof what, "%d/%d contact ratio", pairs[i][0], pairs[i][1]);
+    CHECK_REL(t.contact_ratio, eps, 1e-12, what);
+    /* the table itself: fraction of points with two pairs = eps - 1 */
+    int two = 0, per = t.n / pairs[i][0];
+    for (int k = 0; k < t.n; k++) two += t.pairs[k] == 2;
+    double dbl = (double)two / t.n, sgl = 1 - dbl;
+    CHECK(fabs(dbl - (eps - 1)) <= 1.5 / per && fabs(sgl - (2 - eps)) <= 1.5 / per,
+          "%d/%d: double %.4f (want %.4f), single %.4f (want %.4f) mesh periods", pairs[i][0],
+          pairs[i][1], dbl, eps - 1, sgl, 2 - eps);
+    printf("  ok  %d/%d table: double-pair %.4f, single-pair %.4f mesh periods (eps %.4f)\n",
+           pairs[i][0], pairs[i][1], dbl, sgl, eps);
+    hz_model_free(m);
+  }
+}
+
+static void test_stiffness(void) {
+  hz_model* m = mesh_model(NULL, 0);
+  hz_tvms t = tvms_of(m);
+  double per_width = t.k_mean / 25e-3 / 1e9; /* N/(mm um) = 1e9 N/m^2 */
+  CHECK(per_width > 17 && per_width < 21, "mean stiffness per width %.2f N/(mm um), ISO 6336 band 17-21", per_width);
+  CHECK(t.k_min / t.k_max > 0.5 && t.k_min / t.k_max < 0.7, "single/double pair ratio %.3f, ~0.6", t.k_min / t.k_max);
+  printf("  ok  seed pair: mean Km %.4g N/m = %.2f N/(mm um); min/max %.3f\n", t.k_mean, per_width, t.k_min / t.k_max);
+  /* periodic with the mesh period */
+  int per = t.n / 23;
+  double worst = 0;
+  for (int i = 0; i + per < t.n; i++) worst = fmax(worst, fabs(t.k[i + per] - t.k[i]));
+  CHECK(worst == 0, "healthy stiffness not periodic with the mesh period: %g N/m", worst);
+  /* without the fillet foundation much stiffer */
+  hz_override nf[1] = {{"fillet", "none"}};
+  hz_model* m2 = mesh_model(nf, 1);
+  hz_tvms t2 = tvms_of(m2);
+  CHECK(t2.k_mean > 1.8 * t.k_mean, "without the fillet term: %.4g vs %.4g (physics.md 2.4: ~2.5x)", t2.k_mean, t.k_mean);
+  printf("  ok  without fillet foundation %.2fx stiffer\n", t2.k_mean / t.k_mean);
+  /* straight-line root angle: softer pinion fillet, softer mesh (~10%) */
+  hz_override st[1] = {{"root_angle", "straight"}};
+  hz_model* m3 = mesh_model(st, 1);
+  hz_tvms t3 = tvms_of(m3);
+  CHECK(t3.k_mean < 0.97 * t.k_mean && t3.k_mean > 0.8 * t.k_mean, "straight root angle: %.4g vs %.4g", t3.k_mean, t.k_mean);
+  printf("  ok  straight-line root angle: mesh %.1f%% softer\n", 100 * (1 - t3.k_mean / t.k_mean));
+  hz_model_free(m);
+  hz_model_free(m2);
+  hz_model_free(m3);
+}
+
+/* loss of stiffness against the healthy table: area, depth, length, count of separate dips */
+static void spall_dip(const char* w, const char* l, double* area, double* kmin, int* len, int* dips,
+                      double* pair_min) {
+  hz_override sets[2] = {{"spall_width_mm", w}, {"spall_length_mm", l}};
+  hz_model* h = mesh_model(NULL, 0);
+  hz_model* s = mesh_model(sets, 2);
+  hz_tvms th = tvms_of(h), ts = tvms_of(s);
+  *area = 0, *kmin = HUGE_VAL, *len = 0, *dips = 0, *pair_min = HUGE_VAL;
+  int in = 0;
+  for (int i = 0; i < ts.n; i++) {
+    double loss = th.k[i] - ts.k[i];
+    *area += loss;
+    *kmin = fmin(*kmin, ts.k[i] / th.k[i]);
+    int below = loss > 1e-3 * th.k[i];
+    *len += below;
+    if (below && !in) (*dips)++;
+    in = below;
+    for (int j = 0; j < ts.npair; j++)
+      if (ts.kpair[i * ts.npair + j] < *pair_min && th.kpair[i * ts.npair + j] > 0 && th.pairs[i] == 1)
+        *pair_min = ts.kpair[i * ts.npair + j];
+  }
+  hz_model_free(h);
+  hz_model_free(s);
+}
+
+static void test_spall(void) {
+  double a1, m1, a2, m2, a3, m3, p1, p2, p3;
+  int l1, l2, l3, d1, d2, d3;
+  spall_dip("5", "1", &a1, &m1, &l1, &d1, &p1);
+  spall_dip("12", "2", &a2, &m2, &l2, &d2, &p2);
+  spall_dip("25", "2", &a3, &m3, &l3, &d3, &p3);
+  CHECK(d1 == 1 && d2 == 1 && d3 == 1, "one dip per revolution, got %d, %d, %d", d1, d2, d3);
+  CHECK(a2 > a1 && m2 < m1 && l2 > l1, "larger spall: deeper (%.3f < %.3f) and longer (%d > %d points) dip", m2, m1, l2, l1);
+  CHECK(m3 == 0 && p3 == 0, "full-width spall: the pair carries nothing (min ratio %.3g, pair %.3g N/m)", m3, p3);
+  printf("  ok  spall 5x1 mm: min %.3f of healthy over %d pts; 12x2 mm: %.3f over %d; 25x2 mm (full width): %.3f\n",
+         m1, l1, m2, l2, m3);
+  /* a spall on a gear tooth: the table spans lcm(23, 84) mesh periods and dips once */
+  hz_override g[3] = {{"spall_width_mm", "10"}, {"spall_length_mm", "1"}, {"spall_member", "gear"}};
+  hz_model* mg = mesh_model(g, 3);
+  hz_tvms tg = tvms_of(mg);
+  CHECK(tg.n == 23 * 84 * (tg.n / (23 * 84)) && tg.n / (23 * 84) == 64, "gear spall table: %d points", tg.n);
+  hz_model_free(mg);
+}
+
+/* direct beam integration along the tooth's centre line (x), physics.md 2.2-2.3 */
+static void beam(const hz_tooth* t, double a1, double E, double nu, double W, double out[3]) {
+  const double rb = t->rb, a2 = t->alpha2;
+  double d = rb * ((a1 + a2) * sin(a1) + cos(a1) - cos(a2));
+  double h = rb * ((a1 + a2) * cos(a1) - sin(a1));
+  double up = t->rf > t->rb ? a2 - sqrt(pow(t->rf / rb, 2) - 1) : a2;
+#define XOF(a) (rb * (cos(a) - (a2 - (a)) * sin(a) - cos(a2)))
+  double x0 = XOF(up);
+  const int N = 200000;
+  out[0] = out[1] = out[2] = 0;
+  for (int i = 0; i <= N; i++) {
+    double x = x0 + (d - x0) * i / N, lo = -a1, hi = up; /* x(alpha) decreases in alpha */
+    for (int it = 0; it < 100; it++) {
+      double mid = 0.5 * (lo + hi);
+      if (XOF(mid) > x) lo = mid;
+      else hi = mid;
+    }
+    double a = 0.5 * (lo + hi), hx = rb * (sin(a) + (a2 - a) * cos(a));
+    double M = cos(a1) * (d - x) - h * sin(a1);
+    double w = (i == 0 || i == N) ? 0.5 : 1.0, dx = (d - x0) / N;
+    out[0] += w * dx * 3 * M * M / (2 * E * W * hx * hx * hx);
+    out[1] += w * dx * 1.2 * (1 + nu) * cos(a1) * cos(a1) / (E * W * hx);
+    out[2] += w * dx * sin(a1) * sin(a1) / (2 * E * W * hx);
+  }
+  if (t->rb >= t->rf) { /* straight part: constant half thickness rb sin a2, below the base circle */
+    double a3 = asin(rb * sin(a2) / t->rf), L = rb * cos(a2) - t->rf * cos(a3), hb = rb * sin(a2);
+    for (int i = 0; i <= N; i++) {
+      double u = L * i / N, M = cos(a1) * (d + u) - h * sin(a1), w = (i == 0 || i == N) ? 0.5 : 1.0;
+      out[0] += w * (L / N) * 3 * M * M / (2 * E * W * hb * hb * hb);
+      out[1] += w * (L / N) * 1.2 * (1 + nu) * cos(a1) * cos(a1) / (E * W * hb);
+      out[2] += w * (L / N) * sin(a1) * sin(a1) / (2 * E * W * hb);
+    }
+  }
+#undef XOF
+}
+
+static void test_integrals(void) {
+  const double m = 1.5e-3, a0 = 20 * M_PI / 180, E = 206e9, nu = 0.3, W = 25e-3;
+  int zs[2] = {23, 84};
+  for (int i = 0; i < 2; i++) {
+    hz_tooth t;
+    memset(&t, 0, sizeof t);
+    t.z = zs[i];
+    t.r = m * zs[i] / 2;
+    t.rb = t.r * cos(a0);
+    t.ra = t.r + m;
+    t.rf = t.r - 1.25 * m;
+    t.alpha2 = M_PI / (2 * zs[i]) + tan(a0) - a0;
+    t.rint = 10e-3;
+    /* contact near the root and near the tip of each tooth's active profile (the pinion's
+     * alpha1 runs over about 0.03-0.50, the gear's over 0.27-0.40) */
+    double a1s[2][2] = {{0.05, 0.3}, {0.28, 0.39}};
+    for (int k = 0; k < 2; k++) {
+      double a1 = a1s[i][k];
+      hz_compliance c;
+      hz_tooth_compliance(&t, a1, E, nu, W, NULL, 0, &c);
+      double b[3];
+      beam(&t, a1, E, nu, W, b);
+      char what[96];
+      snprintf(what, sizeof what, "Z=%d (%s) a1=%.2f: bending vs beam", zs[i], t.rb > t.rf ? "Rb>Rf" : "Rf>Rb", a1);
+      CHECK_REL(c.bending, b[0], 1e-5, what);
+      snprintf(what, sizeof what, "Z=%d a1=%.2f: shear vs beam", zs[i], a1);
+      CHECK_REL(c.shear, b[1], 1e-5, what);
+      snprintf(what, sizeof what, "Z=%d a1=%.2f: axial vs beam", zs[i], a1);
+      CHECK_REL(c.axial, b[2], 1e-5, what);
+    }
+  }
+}
+
+static void test_energy(void) {
+  hz_override sets[3] = {{"constant", "true"}, {"zeta", "0"}, {"delta_um", "2"}};
+  hz_model* m = mesh_model(sets, 3);
+  hz_options o;
+  hz_options_default(&o, m);
+  o.rtol = 1e-10;
+  hzt_series s = hzt_run(m, &o);
+  double e0 = hzt_at(&s, 0, 0), worst = 0, fmin_ = HUGE_VAL;
+  for (long i = 0; i < s.n; i++) {
+    worst = fmax(worst, fabs(hzt_at(&s, i, 0) - e0));
+    fmin_ = fmin(fmin_, hzt_at(&s, i, 1));
+  }
+  CHECK(worst < 1e-6 * e0, "undamped pair, frozen stiffness: energy drift %.3g of %.4g J", worst / e0, e0);
+  printf("  ok  undamped pair, frozen Km: energy drift %.2g over 0.05 s (mesh force min %.3g N)\n", worst / e0, fmin_);
+  hzt_series_free(&s);
+  hz_model_free(m);
+}
+
+static void jac_case(const char* what, const hz_override* sets, int n) {
+  hz_model* m = mesh_model(sets, n);
+  hz_error err = {0};
+  hz_data* d = hz_data_new(m, &err);
+  double* y = calloc((size_t)m->nstate, sizeof *y);
+  hz_initial_state(m, y);
+  hz_jac_report rep;
+  hz_jac_check(m, d, 0.0, y, &rep);
+  char rn[96], cn[96];
+  CHECK(rep.worst_rel < 1e-5 && rep.missing == 0, "%s: worst %.3g at d %s / d %s, %d missing", what,
+        rep.worst_rel, hz_state_name(m, rep.worst_row, rn, 96), hz_state_name(m, rep.worst_col, cn, 96), rep.missing);
+  printf("  ok  FD Jacobian %-34s worst rel. diff %.2g\n", what, rep.worst_rel);
+  free(y);
+  hz_data_free(d);
+  hz_model_free(m);
+}
+
+static void test_jacobians(void) {
+  hz_override in_contact[1] = {{"theta0_deg", "5.3"}};
+  jac_case("in contact (double pair)", in_contact, 1);
+  hz_override single[1] = {{"theta0_deg", "13.1"}};
+  jac_case("in contact (single pair)", single, 1);
+  hz_override loss[1] = {{"delta_um", "-0.5"}};
+  jac_case("at contact loss", loss, 1);
+  hz_override spall[3] = {{"spall_width_mm", "12"}, {"theta0_deg", "7.1"}, {"delta_um", "1.2"}};
+  jac_case("inside the spall", spall, 3);
+  hz_override back[2] = {{"backlash_um", "0.5"}, {"delta_um", "-1.3"}};
+  jac_case("back flank (backlash)", back, 2);
+  hz_override lag[2] = {{"lagrange", "true"}, {"theta0_deg", "9.3"}};
+  jac_case("with the Lagrangian term", lag, 2);
+}
+
+static void test_static_force(void) {
+  hz_model* m = hzt_model("models/examples/gear_pair.lua", NULL, 0);
+  hz_options o;
+  hz_options_default(&o, m);
+  o.t_end = 0.2;
+  hzt_series s = hzt_run(m, &o);
+  int c = hzt_channel(m, "mesh_force");
+  double mean = 0;
+  for (long i = 0; i < s.n; i++) mean += hzt_at(&s, i, c);
+  mean /= s.n;
+  double rbg = 0.5 * 1.5e-3 * 84 * cos(20 * M_PI / 180);
+  CHECK_REL(mean, 20.0 / rbg, 0.01, "mean mesh force under 20 N*m = T2/Rbg (N)");
+  hzt_series_free(&s);
+  hz_model_free(m);
+}
+
+static void expect_error(const hz_override* sets, int n, const char* want) {
+  hz_error err = {0};
+  hz_spec* s = hz_load_lua(hzt_path("tests/models/mesh_pair.lua"), sets, n, &err);
+  hz_model* m = s ? hz_compile(s, &err) : NULL;
+  CHECK(!m && strstr(err.msg, want), "want \"%s\", got \"%s\"", want, err.msg);
+  if (!m && strstr(err.msg, want)) printf("  ok  %s\n", strstr(err.msg, "element"));
+  hz_model_free(m);
+  hz_spec_free(s);
+}
+
+static void test_bad_input(void) {
+  hz_override under[1] = {{"z1", "12"}};
+  expect_error(under, 1, "parameter 'z_pinion': 12 teeth are below the undercut limit 17.1");
+  hz_override eps[3] = {{"addendum", "0.5"}, {"z1", "20"}, {"z2", "40"}};
+  expect_error(eps, 3, "contact ratio 0.");
+  hz_override big[2] = {{"spall_width_mm", "10"}, {"spall_length_mm", "8"}};
+  expect_error(big, 2, "the spall is larger than the tooth");
+  hz_override deep[2] = {{"spall_width_mm", "10"}, {"spall_depth_mm", "5"}};
+  expect_error(deep, 2, "is not less than the tooth thickness");
+  hz_override bore[1] = {{"bore_pinion_mm", "16"}};
+  expect_error(bore, 1, "parameter 'bore_pinion': bore radius 0.016 m is not inside the root radius");
+}
+
+int main(void) {
+  test_contact_ratio();
+  test_stiffness();
+  test_spall();
+  test_integrals();
+  test_energy();
+  test_jacobians();
+  test_static_force();
+  test_bad_input();
+  return hzt_finish();
+}
