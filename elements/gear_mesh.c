@@ -9,8 +9,9 @@
  * contact.  Per pair 1/k = 1/kh + sum over both teeth of (1/kb + 1/ks + 1/ka + 1/kf); the mesh
  * stiffness Km is the sum over the pairs in contact (2.5).  It depends on the pinion angle only,
  * so it is tabulated at compile time over a whole pinion revolution (so that a fault on one tooth
- * is in it; over lcm(Z1, Z2) mesh periods when a gear tooth is spalled) and interpolated linearly
- * at run time, with its slope for the Jacobian.
+ * is in it; over lcm(Z1, Z2) mesh periods when a gear tooth is spalled) and interpolated at run
+ * time by a monotone cubic (C1, no overshoot at the pair-entry jumps), with its slope for the
+ * Jacobian.
  *
  * Convention (2.6): X from pinion to gear, Y tangential, both angles positive counter-clockwise,
  * the pinion drives.  n = (sin a0, cos a0) is both the projection of the deflection and the
@@ -112,6 +113,7 @@ typedef struct mesh {
   int nper, nperiod, n, npair;
   double* angle;       /* (n) */
   double* k;           /* (n + 1) total, closed */
+  double* dk;          /* (n + 1) node slopes per table step, monotone (Fritsch-Carlson) */
   int* pairs;          /* (n) */
   double* kpair;       /* (n x npair) */
   double k_mean, k_min, k_max;
@@ -333,6 +335,21 @@ static int build_table(hze_build* b, mesh* s, const mesh_setup* u) {
     s->k_max = fmax(s->k_max, s->k[i]);
   }
   s->k[s->n] = s->k[0];
+  /* Monotone cubic Hermite slopes (Fritsch & Carlson 1980): the interpolant is C1 and does not
+   * overshoot at the jumps where pairs enter and leave contact.  A piecewise-linear table has a
+   * corner there, and every corner restarts the BDF integrator at order 1: C1 cuts the steps of
+   * a run several times over. */
+  s->dk = malloc(((size_t)s->n + 1) * sizeof *s->dk);
+  if (!s->dk) {
+    free(healthy);
+    return hze_fail(b, -1, "out of memory for the stiffness table");
+  }
+  for (int i = 0; i <= s->n; i++) {
+    int ip = i == 0 ? s->n - 1 : i - 1, in = i == s->n ? 1 : i + 1;
+    double left = s->k[i] - s->k[ip], right = s->k[in] - s->k[i];
+    if (left * right <= 0) s->dk[i] = 0.0; /* extremum or flat: no overshoot */
+    else s->dk[i] = 2.0 / (1.0 / left + 1.0 / right); /* harmonic mean */
+  }
   /* the healthy mean over one mesh period sets the damping: a fault does not change Cm */
   for (int r = 0; r < s->nper; r++)
     for (int j = 0; j < s->npair; j++) sum += healthy[r * s->npair + j];
@@ -461,6 +478,7 @@ static void destroy(void* impl) {
   if (!s) return;
   free(s->angle);
   free(s->k);
+  free(s->dk);
   free(s->pairs);
   free(s->kpair);
   free(s);
@@ -481,10 +499,13 @@ static double stiffness(const mesh* s, double th, double* dk, int* pairs) {
   double x = u / s->period * s->nper;
   int i = (int)x;
   if (i >= s->n) i = s->n - 1;
-  double f = x - i;
-  *dk = (s->k[i + 1] - s->k[i]) * s->nper / s->period;
-  if (pairs) *pairs = s->pairs[i];
-  return s->k[i] + f * (s->k[i + 1] - s->k[i]);
+  double f = x - i, f2 = f * f, f3 = f2 * f;
+  double y0 = s->k[i], y1 = s->k[i + 1], m0 = s->dk[i], m1 = s->dk[i + 1];
+  double h00 = 2 * f3 - 3 * f2 + 1, h10 = f3 - 2 * f2 + f, h01 = -2 * f3 + 3 * f2, h11 = f3 - f2;
+  double d = (6 * f2 - 6 * f) * (y0 - y1) + (3 * f2 - 4 * f + 1) * m0 + (3 * f2 - 2 * f) * m1;
+  *dk = d * s->nper / s->period;
+  if (pairs) *pairs = s->pairs[f < 0.5 ? i : (i + 1 < s->n ? i + 1 : 0)];
+  return h00 * y0 + h10 * m0 + h01 * y1 + h11 * m1;
 }
 
 typedef struct contact {

@@ -361,6 +361,8 @@ static const char* MAIN_HELP =
     "  freqs MODEL.lua    characteristic frequencies of every bearing and mesh at the operating speed\n"
     "  analyze FILE       statistics, spectrum, envelope spectrum at the characteristic frequencies\n"
     "  tvms MODEL.lua     a gear mesh's time-varying mesh stiffness over a revolution, as CSV\n"
+    "  plot FILE...       waveform, spectrum and envelope figures (gnuplot), overlays and trends\n"
+    "  compare H F        summary table: healthy vs faulty RMS and envelope lines\n"
     "  elements           list the element types and their parameters\n"
     "  --version          print the version\n";
 

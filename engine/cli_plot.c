@@ -1,0 +1,297 @@
+/*
+ * cli_plot.c — `hertz plot`: figures through gnuplot (a maintained plotting tool; we only write
+ * its data and script).
+ *
+ *   hertz plot FILE [FILE2 ...] --channel NAME --out FIG.png|svg [--band LO:HI] [--fmax HZ]
+ *       time waveform, amplitude spectrum and envelope spectrum (the panels of the paper's
+ *       Figures 4, 5, 10), the characteristic frequencies of the first file's sidecar marked and
+ *       labelled; further files are overlaid (healthy vs faulty).
+ *   hertz plot FILE... --channel NAME --out FIG --trend PARAM --at ELEMENT.KEY [--harmonic N]
+ *       a sweep like Figures 6-8: RMS and the envelope amplitude at a characteristic frequency
+ *       against a parameter read from each run's sidecar.
+ */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <yaml.h>
+
+#include "cli.h"
+#include "hertz_analysis.h"
+#include "run_file.h"
+
+#define MAX_FILES 16
+
+typedef struct mark {
+  char label[48];
+  double hz;
+  int faulty; /* its element reports a defect or spall */
+} mark;
+
+/* characteristic frequencies (unit Hz) of a sidecar, and a parameter's value */
+static int read_sidecar(const char* data, mark* marks, int max, const char* param, double* pval) {
+  char side[4200];
+  snprintf(side, sizeof side, "%s.yaml", data);
+  FILE* f = fopen(side, "rb");
+  if (!f) return 0;
+  yaml_parser_t p;
+  yaml_document_t doc;
+  yaml_parser_initialize(&p);
+  yaml_parser_set_input_file(&p, f);
+  int n = 0;
+  if (yaml_parser_load(&p, &doc)) {
+    yaml_node_t* root = yaml_document_get_root_node(&doc);
+    if (param && pval) {
+      yaml_node_t* v = hz_yaml_get(&doc, hz_yaml_get(&doc, root, "parameters"), param);
+      *pval = v && v->type == YAML_SCALAR_NODE ? strtod((char*)v->data.scalar.value, NULL) : NAN;
+    }
+    yaml_node_t* el = hz_yaml_get(&doc, root, "elements");
+    if (el && el->type == YAML_MAPPING_NODE)
+      for (yaml_node_pair_t* e = el->data.mapping.pairs.start; e < el->data.mapping.pairs.top; e++) {
+        yaml_node_t* meta = hz_yaml_get(&doc, yaml_document_get_node(&doc, e->value), "metadata");
+        if (!meta || meta->type != YAML_MAPPING_NODE) continue;
+        const char* en = (char*)yaml_document_get_node(&doc, e->key)->data.scalar.value;
+        int faulty = 0;
+        const char* fk[2] = {"defects", "spalls"};
+        for (int q = 0; q < 2; q++) {
+          yaml_node_t* d = hz_yaml_get(&doc, meta, fk[q]);
+          faulty |= d && d->type == YAML_SCALAR_NODE && strcmp((char*)d->data.scalar.value, "none") != 0;
+        }
+        for (yaml_node_pair_t* kv = meta->data.mapping.pairs.start; kv < meta->data.mapping.pairs.top; kv++) {
+          yaml_node_t* val = yaml_document_get_node(&doc, kv->value);
+          yaml_node_t* unit = hz_yaml_get(&doc, val, "unit");
+          yaml_node_t* v = hz_yaml_get(&doc, val, "value");
+          if (!unit || !v || strcmp((char*)unit->data.scalar.value, "Hz") || n == max) continue;
+          snprintf(marks[n].label, sizeof marks[n].label, "%s.%s", en,
+                   (char*)yaml_document_get_node(&doc, kv->key)->data.scalar.value);
+          marks[n].hz = strtod((char*)v->data.scalar.value, NULL);
+          marks[n].faulty = faulty;
+          n++;
+        }
+      }
+    yaml_document_delete(&doc);
+  }
+  yaml_parser_delete(&p);
+  fclose(f);
+  return n;
+}
+
+static const char* base(const char* p) {
+  const char* s = strrchr(p, '/');
+  return s ? s + 1 : p;
+}
+
+static int load_channel(const char* file, const char* chan, double** t, double** x, long* n) {
+  hz_error err = {0};
+  hz_run_file rf;
+  if (hz_run_file_read(file, &rf, &err)) return hz_cli_fail(&err);
+  int c = hz_run_file_column(&rf, chan);
+  if (c < 0) {
+    fprintf(stderr, "hertz: error: %s has no channel '%s'\n", file, chan);
+    hz_run_file_free(&rf);
+    return 1;
+  }
+  *n = rf.nrow;
+  *t = malloc((size_t)rf.nrow * sizeof **t);
+  *x = malloc((size_t)rf.nrow * sizeof **x);
+  for (long i = 0; i < rf.nrow; i++) {
+    (*t)[i] = rf.v[i * rf.ncol];
+    (*x)[i] = rf.v[i * rf.ncol + c];
+  }
+  hz_run_file_free(&rf);
+  return 0;
+}
+
+static const char* HELP =
+    "usage: hertz plot FILE [FILE...] --channel NAME --out FIG.png|FIG.svg [--band LO:HI]\n"
+    "                  [--fmax HZ] [--tmax S] [--marks KEY,KEY...]\n"
+    "       hertz plot FILE... --channel NAME --out FIG --trend PARAM --at ELEMENT.KEY [--harmonic N]\n"
+    "\n"
+    "Three panels: waveform, amplitude spectrum and envelope spectrum (band-pass LO-HI Hz,\n"
+    "default 1500:2000) with the first file's characteristic frequencies marked; more files are\n"
+    "overlaid.  --marks keeps only the keys listed (default: BPFO,BPFI,2BSF,FTF,fr,GMF).\n"
+    "With --trend: RMS and the envelope amplitude at ELEMENT.KEY (from each sidecar) against the\n"
+    "parameter PARAM, one point per file, like the paper's Figures 6-8.  Needs gnuplot.\n";
+
+static int run_gnuplot(const char* script) {
+  char cmd[5000];
+  snprintf(cmd, sizeof cmd, "gnuplot '%s' 2>&1", script);
+  FILE* p = popen(cmd, "r");
+  if (!p) return -1;
+  char line[512];
+  int noisy = 0;
+  while (fgets(line, sizeof line, p)) {
+    if (!noisy++) fputs("hertz plot: gnuplot says:\n", stderr);
+    fputs(line, stderr);
+  }
+  int st = pclose(p);
+  return st == 0 ? 0 : -1;
+}
+
+static int wanted(const char* label, const char* keys) {
+  const char* k = strrchr(label, '.');
+  k = k ? k + 1 : label;
+  char list[256];
+  snprintf(list, sizeof list, "%s", keys);
+  for (char* tok = strtok(list, ","); tok; tok = strtok(NULL, ","))
+    if (strcmp(tok, k) == 0) return 1;
+  return 0;
+}
+
+int hz_cmd_plot(int argc, char** argv) {
+  const char* files[MAX_FILES];
+  int nf = 0;
+  const char *chan = NULL, *out = NULL, *trend = NULL, *at = NULL;
+  const char* keys = "BPFO,BPFI,2BSF,FTF,fr,GMF";
+  double lo = 1500, hi = 2000, fmax_hz = 0, tmax = 0;
+  int harmonic = 1;
+  for (int i = 2; i < argc; i++) {
+    const char* a = argv[i];
+    const char* v = i + 1 < argc ? argv[i + 1] : NULL;
+    if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) return fputs(HELP, stdout), 0;
+    if (strcmp(a, "--channel") == 0 && v) chan = argv[++i];
+    else if (strcmp(a, "--out") == 0 && v) out = argv[++i];
+    else if (strcmp(a, "--trend") == 0 && v) trend = argv[++i];
+    else if (strcmp(a, "--at") == 0 && v) at = argv[++i];
+    else if (strcmp(a, "--marks") == 0 && v) keys = argv[++i];
+    else if (strcmp(a, "--harmonic") == 0 && v) harmonic = atoi(argv[++i]);
+    else if (strcmp(a, "--fmax") == 0 && v) fmax_hz = atof(argv[++i]);
+    else if (strcmp(a, "--tmax") == 0 && v) tmax = atof(argv[++i]);
+    else if (strcmp(a, "--band") == 0 && v) {
+      if (sscanf(argv[++i], "%lf:%lf", &lo, &hi) != 2 || !(hi > lo))
+        return hz_cli_usage_error("plot", "--band expects LO:HI, got '%s'", argv[i]);
+    } else if (a[0] != '-' && nf < MAX_FILES) files[nf++] = a;
+    else return hz_cli_usage_error("plot", "unknown argument '%s'", a);
+  }
+  if (!nf || !chan || !out) return hz_cli_usage_error("plot", "needs FILE, --channel and --out%s", "");
+  size_t ol = strlen(out);
+  int svg = ol > 4 && strcmp(out + ol - 4, ".svg") == 0;
+  if (!svg && !(ol > 4 && strcmp(out + ol - 4, ".png") == 0))
+    return hz_cli_usage_error("plot", "--out must end in .png or .svg, got '%s'", out);
+  if (trend && !at) return hz_cli_usage_error("plot", "--trend needs --at ELEMENT.KEY%s", "");
+
+  char dir[] = "/tmp/hertz-plot-XXXXXX";
+  if (!mkdtemp(dir)) {
+    fprintf(stderr, "hertz: error: cannot make a temporary folder: %s\n", strerror(errno));
+    return 3;
+  }
+  char script[256], path[320];
+  snprintf(script, sizeof script, "%s/plot.gp", dir);
+  FILE* gp = fopen(script, "w");
+  if (!gp) return 3;
+  fprintf(gp, "set terminal %s size 1100,%d font 'sans,10'\nset output '%s'\n",
+          svg ? "svg enhanced" : "pngcairo", trend ? 500 : 900, out);
+  fprintf(gp, "set grid\nset key top right\n");
+  int rc = 0;
+  if (trend) {
+    /* one point per file: parameter value, rms, envelope amplitude at the frequency */
+    snprintf(path, sizeof path, "%s/trend.dat", dir);
+    FILE* d = fopen(path, "w");
+    for (int k = 0; k < nf && !rc; k++) {
+      double *t, *x, pv = NAN;
+      long n;
+      if ((rc = load_channel(files[k], chan, &t, &x, &n))) break;
+      mark mk[64];
+      int nm = read_sidecar(files[k], mk, 64, trend, &pv);
+      double f0 = 0;
+      for (int j = 0; j < nm; j++)
+        if (strcmp(mk[j].label, at) == 0) f0 = mk[j].hz;
+      if (f0 <= 0) {
+        fprintf(stderr, "hertz: error: %s: no frequency '%s' in its sidecar\n", files[k], at);
+        rc = 1;
+      }
+      hz_signal_stats st;
+      hz_signal_statistics(x, n, &st);
+      hz_spectrum env;
+      hz_envelope_spectrum(x, n, 1.0 / (t[1] - t[0]), lo, hi, &env);
+      fprintf(d, "%.10g %.10g %.10g\n", pv, st.rms, hz_spectrum_peak(&env, harmonic * f0, 1, NULL));
+      hz_spectrum_free(&env);
+      free(t);
+      free(x);
+    }
+    fclose(d);
+    fprintf(gp, "set multiplot layout 1,2 title '%s: %s against %s'\n", chan, at, trend);
+    fprintf(gp, "set xlabel '%s'\nset ylabel 'RMS'\nplot '%s' u 1:2 w lp pt 7 t 'RMS'\n", trend, path);
+    fprintf(gp, "set ylabel 'envelope amplitude'\nplot '%s' u 1:3 w lp pt 7 t '%d x %s'\n", path,
+            harmonic, at);
+    fprintf(gp, "unset multiplot\n");
+  } else {
+    fprintf(gp, "set multiplot layout 3,1 title '%s'\n", chan);
+    mark mk[64];
+    int nm = read_sidecar(files[0], mk, 64, NULL, NULL);
+    char plots[3][4096] = {"", "", ""};
+    for (int k = 0; k < nf && !rc; k++) {
+      double *t, *x;
+      long n;
+      if ((rc = load_channel(files[k], chan, &t, &x, &n))) break;
+      double fs = 1.0 / (t[1] - t[0]);
+      hz_spectrum sp, env;
+      hz_amplitude_spectrum(x, n, fs, &sp);
+      hz_envelope_spectrum(x, n, fs, lo, hi, &env);
+      const char* what[3] = {"wave", "spec", "env"};
+      for (int w = 0; w < 3; w++) {
+        snprintf(path, sizeof path, "%s/%s%d.dat", dir, what[w], k);
+        FILE* d = fopen(path, "w");
+        if (w == 0) {
+          for (long i = 0; i < n && (!tmax || t[i] - t[0] <= tmax); i++) fprintf(d, "%.9g %.9g\n", t[i], x[i]);
+        } else {
+          const hz_spectrum* s = w == 1 ? &sp : &env;
+          for (int i = 1; i < s->nbin; i++) fprintf(d, "%.9g %.9g\n", i * s->df, s->amp[i]);
+        }
+        fclose(d);
+        char one[600];
+        snprintf(one, sizeof one, "%s'%s' u 1:2 w l lw 1 t '%s'", k ? ", " : "", path, base(files[k]));
+        strncat(plots[w], one, sizeof plots[w] - strlen(plots[w]) - 1);
+      }
+      hz_spectrum_free(&sp);
+      hz_spectrum_free(&env);
+      free(t);
+      free(x);
+    }
+    if (!rc) {
+      double emax = fmax_hz > 0 ? fmax_hz : 0;
+      if (emax <= 0)
+        for (int j = 0; j < nm; j++)
+          if (wanted(mk[j].label, keys) && strstr(mk[j].label, "GMF") == NULL) emax = fmax(emax, 3.2 * mk[j].hz);
+      if (emax <= 0) emax = 500;
+      fprintf(gp, "set xlabel 't (s)'\nset ylabel '%s'\nplot %s\n", chan, plots[0]);
+      fprintf(gp, "set xlabel 'frequency (Hz)'\nset ylabel 'amplitude'\nset logscale y\nplot %s\nunset logscale y\n", plots[1]);
+      /* mark the faulty elements' frequencies (and the mesh's); all when nothing is faulty;
+       * a frequency already marked is not marked again */
+      int any_faulty = 0;
+      for (int j = 0; j < nm; j++) any_faulty |= mk[j].faulty;
+      int lab = 1;
+      for (int j = 0; j < nm; j++) {
+        if (!wanted(mk[j].label, keys) || mk[j].hz <= 0 || mk[j].hz > emax) continue;
+        if (any_faulty && !mk[j].faulty && !strstr(mk[j].label, "GMF")) continue;
+        int dup = 0;
+        for (int q = 0; q < j; q++)
+          dup |= fabs(mk[q].hz - mk[j].hz) < 1e-6 * mk[j].hz && wanted(mk[q].label, keys) &&
+                 (!any_faulty || mk[q].faulty);
+        if (dup) continue;
+        fprintf(gp, "set arrow %d from %.6g, graph 0 to %.6g, graph 1 nohead dt 2 lc rgb '#aa3333'\n", lab, mk[j].hz, mk[j].hz);
+        fprintf(gp, "set label %d '%s %.1f' at %.6g, graph %.2f rotate by 90 offset 0.6,0 font ',8' tc rgb '#aa3333'\n",
+                lab, mk[j].label, mk[j].hz, mk[j].hz, 0.55 + 0.1 * (lab % 4));
+        lab++;
+      }
+      fprintf(gp, "set xrange [0:%g]\nset xlabel 'frequency (Hz), envelope of %g-%g Hz'\nset ylabel 'envelope amplitude'\nplot %s\n",
+              emax, lo, hi, plots[2]);
+      fprintf(gp, "unset multiplot\n");
+    }
+  }
+  fclose(gp);
+  if (!rc && run_gnuplot(script)) {
+    fprintf(stderr, "hertz: error: gnuplot failed (is it installed? scripts/setup.sh installs gnuplot-nox)\n");
+    rc = 3;
+  }
+  /* clean the temporary folder */
+  char cmd[400];
+  snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+  if (system(cmd)) {
+  }
+  if (!rc) printf("wrote %s\n", out);
+  return rc;
+}
