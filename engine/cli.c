@@ -13,6 +13,7 @@
 #include "cli.h"
 #include "hertz.h"
 #include "hertz_io.h"
+#include "run_file.h"
 
 int hz_cli_fail(const hz_error* err) {
   fprintf(stderr, "hertz: error: %s\n", err->msg);
@@ -93,13 +94,16 @@ static const char* RUN_HELP =
     "usage: hertz run MODEL.lua [--set NAME=VALUE]... [--t-end S] [--settle S] [--fs HZ]\n"
     "                 [--out FILE.csv|FILE.npy] [--solver cvode|ida] [--linsol klu|dense]\n"
     "                 [--rtol R] [--atol KIND=A]... [--max-steps N] [--fd-jacobian] [--quiet]\n"
+    "       hertz run --from RUN.csv.yaml [--out FILE] [other flags override]\n"
     "\n"
     "Integrates the model and writes its channels (first column t in s) and a YAML sidecar\n"
     "FILE.yaml next to it (parameters, solver settings and statistics, element metadata).\n"
     "Defaults: t-end, settle and fs from the model's simulation{}, else 1 s, 0 s, 10 kHz;\n"
     "--out <model>.csv; cvode + klu; rtol 1e-6.  KIND is displacement, angle, velocity or\n"
     "angular_velocity; the default atol is rtol times 1e-6 m, 1e-3 rad, 1e-3 m/s, 0.1 rad/s.\n"
-    "--fd-jacobian (with --linsol dense) lets SUNDIALS difference the Jacobian, for comparison.\n";
+    "--fd-jacobian (with --linsol dense) lets SUNDIALS difference the Jacobian, for comparison.\n"
+    "--from repeats an earlier run from its sidecar: the same model, parameters and solver\n"
+    "settings give a bit-identical data file.\n";
 
 static int parse_solver_flags(const char* cmd, int argc, char** argv, int* i, hz_options* o,
                               int* consumed) {
@@ -156,6 +160,68 @@ static int parse_solver_flags(const char* cmd, int argc, char** argv, int* i, hz
   return 0;
 }
 
+/* --from SIDECAR: the model, every parameter and the solver settings of an earlier run.  The
+ * strings are kept for the life of the process (they back cm->path and cm->sets). */
+static int from_sidecar(const char* path, hz_cli_model* cm, hz_options* o) {
+  FILE* f = fopen(path, "rb");
+  if (!f) return fprintf(stderr, "hertz run: --from %s: cannot open\n", path), 1;
+  yaml_parser_t p;
+  yaml_document_t doc;
+  yaml_parser_initialize(&p);
+  yaml_parser_set_input_file(&p, f);
+  int rc = 0;
+  if (!yaml_parser_load(&p, &doc)) {
+    fprintf(stderr, "hertz run: --from %s: not YAML (line %zu: %s)\n", path, p.problem_mark.line + 1,
+            p.problem ? p.problem : "?");
+    yaml_parser_delete(&p);
+    fclose(f);
+    return 1;
+  }
+  yaml_node_t* root = yaml_document_get_root_node(&doc);
+  yaml_node_t* model = hz_yaml_get(&doc, root, "model");
+  yaml_node_t* file = hz_yaml_get(&doc, model, "abspath");
+  if (!file || access((char*)file->data.scalar.value, R_OK)) file = hz_yaml_get(&doc, model, "file");
+  yaml_node_t* params = hz_yaml_get(&doc, root, "parameters");
+  yaml_node_t* solver = hz_yaml_get(&doc, root, "solver");
+  if (!file || !params || params->type != YAML_MAPPING_NODE || !solver) {
+    fprintf(stderr, "hertz run: --from %s: not a hertz sidecar (no model.file, parameters, solver)\n", path);
+    rc = 1;
+  } else {
+    cm->path = strdup((char*)file->data.scalar.value);
+    for (yaml_node_pair_t* kv = params->data.mapping.pairs.start; kv < params->data.mapping.pairs.top; kv++) {
+      char* k = (char*)yaml_document_get_node(&doc, kv->key)->data.scalar.value;
+      char* v = (char*)yaml_document_get_node(&doc, kv->value)->data.scalar.value;
+      char* arg = malloc(strlen(k) + strlen(v) + 2);
+      sprintf(arg, "%s=%s", k, v);
+      if (hz_cli_add_set(cm, "run", arg)) rc = 1;
+    }
+    const char* num_keys[] = {"rtol", "t_end", "settle", "fs", "max_steps"};
+    double* targets[] = {&o->rtol, &o->t_end, &o->settle, &o->fs, NULL};
+    for (int i = 0; i < 5; i++) {
+      yaml_node_t* v = hz_yaml_get(&doc, solver, num_keys[i]);
+      if (!v) continue;
+      double x = strtod((char*)v->data.scalar.value, NULL);
+      if (targets[i]) *targets[i] = x;
+      else o->max_steps = (long)x;
+    }
+    yaml_node_t* v = hz_yaml_get(&doc, solver, "integrator");
+    if (v) o->solver = strcmp((char*)v->data.scalar.value, "ida") == 0 ? HZ_IDA : HZ_CVODE;
+    v = hz_yaml_get(&doc, solver, "linear_solver");
+    if (v) o->linsol = strcmp((char*)v->data.scalar.value, "dense") == 0 ? HZ_DENSE : HZ_KLU;
+    v = hz_yaml_get(&doc, solver, "jacobian");
+    if (v) o->fd_jacobian = strcmp((char*)v->data.scalar.value, "finite-difference") == 0;
+    yaml_node_t* atol = hz_yaml_get(&doc, solver, "atol");
+    for (int k = 0; k < HZ_NKIND && atol; k++) {
+      yaml_node_t* a = hz_yaml_get(&doc, atol, hz_kind_name((hz_state_kind)k));
+      if (a) o->atol[k] = strtod((char*)a->data.scalar.value, NULL);
+    }
+  }
+  yaml_document_delete(&doc);
+  yaml_parser_delete(&p);
+  fclose(f);
+  return rc;
+}
+
 static int cmd_run(int argc, char** argv) {
   hz_cli_model cm;
   memset(&cm, 0, sizeof cm);
@@ -169,8 +235,15 @@ static int cmd_run(int argc, char** argv) {
   cli.max_steps = -1;
   cli.solver = (hz_solver)-1;
   cli.linsol = (hz_linsol)-1;
+  for (int i = 2; i < argc; i++) /* --from first: later flags override what it recorded */
+    if (strcmp(argv[i], "--from") == 0) {
+      if (i + 1 >= argc) return hz_cli_usage_error("run", "--from needs a sidecar file%s", "");
+      if (from_sidecar(argv[i + 1], &cm, &cli)) return 1;
+      argv[i] = argv[i + 1] = (char*)"";
+    }
   for (int i = 2; i < argc; i++) {
     const char* a = argv[i];
+    if (!*a) continue;
     if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) return fputs(RUN_HELP, stdout), 0;
     int r = hz_cli_model_flag(&cm, "run", argc, argv, &i);
     if (r < 0) return 1;

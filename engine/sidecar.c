@@ -145,6 +145,9 @@ int hz_write_sidecar(const char* path, const char* data_file, hz_format fmt, con
   map_begin(&y, 0);
   kv_str(&y, "name", m->name);
   kv_str(&y, "file", m->path);
+  char* abs = *m->path ? realpath(m->path, NULL) : NULL;
+  if (abs) kv_str(&y, "abspath", abs);
+  free(abs);
   kv_int(&y, "dofs", m->ndof);
   kv_int(&y, "states", m->nstate);
   kv_int(&y, "elements", m->nelem);

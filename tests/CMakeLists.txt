@@ -13,3 +13,6 @@ add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_
 hertz_test(test_jacobian)
 hertz_test(test_ball_bearing)
 hertz_test(test_gear_mesh)
+hertz_test(test_gearbox)
+find_package(Threads REQUIRED)
+target_link_libraries(test_gearbox PRIVATE Threads::Threads)

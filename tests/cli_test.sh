@@ -2,7 +2,7 @@
 # CLI behaviour: bad input gives a clear one-line message and a non-zero exit with nothing
 # written; good input works; two runs are bit-identical.   usage: cli_test.sh HERTZ SOURCE_DIR
 set -u
-HERTZ=$1
+HERTZ=$(realpath "$1")
 SRC=$2
 BAD=$SRC/tests/models/bad
 work=$(mktemp -d)
@@ -94,6 +94,24 @@ if ls "$work"/*.tmp-* >/dev/null 2>&1; then bad "temporary files left"; else ok 
 rows=$(($(wc -l <"$work/r1.csv") - 1))
 hdr=$(head -1 "$work/r1.csv")
 if [ "$rows" -eq 2000 ] && [ "$hdr" = "t,x1,x2,a2,f2" ]; then ok "csv: header '$hdr', $rows rows"; else bad "csv: header '$hdr', $rows rows"; fi
+
+# reproducibility: the reference model's sidecar records every declared parameter, and a rerun
+# from it gives the same data file
+G=$SRC/models/gearbox_24dof.lua
+"$HERTZ" run "$G" --set defect=inner --set load_Nm=35 --settle 0 --t-end 0.02 --out "$work/g1.npy" -q 2>/dev/null
+names=$("$HERTZ" params "$G" 2>/dev/null | awk 'NR > 1 {print $1}')
+missing=0
+for n in $names; do grep -q "^  $n: " "$work/g1.npy.yaml" || missing=$((missing + 1)); done
+if [ -n "$names" ] && [ "$missing" -eq 0 ]; then ok "gearbox sidecar records all $(echo $names | wc -w) parameters"
+else bad "gearbox sidecar lacks $missing of the declared parameters"; fi
+(cd "$work" && "$HERTZ" run --from g1.npy.yaml --out g2.npy -q 2>/dev/null)
+if cmp -s "$work/g1.npy" "$work/g2.npy"; then ok "rerun from the sidecar is bit-identical"; else bad "rerun from the sidecar differs"; fi
+# the interface names scripts rely on
+for n in speed_rpm load_Nm defect defect_bearing defect_width_mm defect_depth_mm defect_angle_deg spall spall_width_mm spall_depth_mm spall_length_mm sensor; do
+  echo "$names" | grep -qx "$n" || bad "gearbox lacks parameter $n"
+done
+head -1 "$work/g1.npy" >/dev/null
+if "$HERTZ" check "$G" 2>/dev/null | grep -q "^DOFs        24$"; then ok "gearbox_24dof: 24 DOFs"; else bad "gearbox DOF count"; fi
 
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -25,7 +25,7 @@ static void test_stiffness(void) {
     /* the convex inner race concentrates the contact: the inner contact is the softer one */
     CHECK(ki < ko, "%s: inner contact %.4g should be softer than outer %.4g", b[i].name, ki, ko);
     CHECK_REL(pow(pow(ki, -2.0 / 3) + pow(ko, -2.0 / 3), -1.5), kh, 1e-12, "series combination of ki, ko");
-    printf("  ok  %s  K = %.4g N/m^1.5 (Harris), %.4g (Hamrock-Brewe, %+.2f%%)\n", b[i].name, kh,
+    printf("  --  %s  K = %.4g N/m^1.5 (Harris), %.4g (Hamrock-Brewe, %+.2f%%)\n", b[i].name, kh,
            kb, 100 * (kb - kh) / kh);
   }
 }
@@ -58,7 +58,7 @@ static void test_statics(void) {
   CHECK_REL(q0, 4.37 * 2000.0 / 9, 0.03, "zero clearance: most loaded ball ~ 4.37 F/Nb (N)");
   CHECK(n0 == 5, "zero clearance: %d balls loaded, expected 5 (a ball at the bottom)", n0);
   CHECK(n1 < n0 && q1 > q0, "with clearance fewer balls (%d vs %d) carry more (%.1f vs %.1f N)", n1, n0, q1, q0);
-  printf("  ok  20 um clearance: %d balls, Qmax %.1f N = %.2f F/Nb\n", n1, q1, q1 * 9 / 2000);
+  printf("  --  20 um clearance: %d balls, Qmax %.1f N = %.2f F/Nb\n", n1, q1, q1 * 9 / 2000);
   hzt_series_free(&a);
   hzt_series_free(&b);
 }
@@ -77,7 +77,7 @@ static void test_energy(void) {
     emin = fmin(emin, hzt_at(&s, i, ce));
   }
   CHECK(e0 > 0 && worst < 1e-4 * e0, "frozen balls, no damping: energy %.6g J drifts by %.3g", e0, worst / e0);
-  printf("  ok  bearing energy, balls frozen, undamped: drift %.2g over 0.3 s (%.6g J)\n", worst / e0, e0);
+  printf("  --  bearing energy, balls frozen, undamped: drift %.2g over 0.3 s (%.6g J)\n", worst / e0, e0);
   hzt_series_free(&s);
   hz_model_free(m);
 }
@@ -112,7 +112,7 @@ static void test_kinematics(void) {
     double want = k[i].f * t;
     CHECK(fabs(passes - want) <= 1.0, "%s defect: %d passes in %g s, %s * t = %.2f", k[i].defect,
           passes, t, k[i].name, want);
-    printf("  ok  %-5s defect: %d passes in 1 s, %s * t = %.2f\n", k[i].defect, passes, k[i].name, want);
+    printf("  --  %-5s defect: %d passes in 1 s, %s * t = %.2f\n", k[i].defect, passes, k[i].name, want);
     hzt_series_free(&s);
     hz_model_free(m);
   }
@@ -162,7 +162,7 @@ static void test_envelopes(void) {
     double rb = hz_spectrum_peak(&b, bsf2, 1, NULL) / hz_spectrum_peak(&h, bsf2, 1, NULL);
     double rbs = hz_spectrum_peak(&b, bsf2 - ftf, 1, NULL) / hz_spectrum_peak(&h, bsf2 - ftf, 1, NULL);
     CHECK(rb > 20 && rbs > 10, "%s rpm ball: 2BSF x%.1f, 2BSF-FTF x%.1f healthy", speeds[v], rb, rbs);
-    printf("  ok  %s rpm: outer BPFO x%.0f (strongest, %.1f Hz), inner BPFI x%.0f (+-fr x%.0f/x%.0f), "
+    printf("  --  %s rpm: outer BPFO x%.0f (strongest, %.1f Hz), inner BPFI x%.0f (+-fr x%.0f/x%.0f), "
            "ball 2BSF x%.0f (-FTF x%.0f)\n", speeds[v], ro, best * o.df, ri, rlo, rhi, rb, rbs);
     hz_spectrum_free(&h);
     hz_spectrum_free(&o);
@@ -204,7 +204,7 @@ static void test_jacobian(const char* profile) {
   CHECK(rep.worst_rel < 1e-5 && rep.missing == 0, "%s: worst %.3g at d %s / d %s, %d missing", profile,
         rep.worst_rel, hz_state_name(m, rep.worst_row, rn, 96), hz_state_name(m, rep.worst_col, cn, 96),
         rep.missing);
-  printf("  ok  FD Jacobian, %s defects, %g balls loaded, 3 on defects: worst rel. diff %.2g\n", profile,
+  printf("  --  FD Jacobian, %s defects, %g balls loaded, 3 on defects: worst rel. diff %.2g\n", profile,
          eo[2], rep.worst_rel);
   free(y);
   hz_data_free(d);
@@ -221,7 +221,7 @@ static void expect_error(const char* lua, const char* want) {
   hz_spec* s = hz_load_lua(path, NULL, 0, &err);
   hz_model* m = s ? hz_compile(s, &err) : NULL;
   CHECK(!m && strstr(err.msg, want), "want error containing \"%s\", got \"%s\"", want, err.msg);
-  if (!m && strstr(err.msg, want)) printf("  ok  %s\n", strstr(err.msg, "element"));
+  if (!m && strstr(err.msg, want)) printf("  --  %s\n", strstr(err.msg, "element"));
   hz_model_free(m);
   hz_spec_free(s);
   unlink(path);

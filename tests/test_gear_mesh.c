@@ -52,7 +52,7 @@ static void test_contact_ratio(void) {
     CHECK(fabs(dbl - (eps - 1)) <= 1.5 / per && fabs(sgl - (2 - eps)) <= 1.5 / per,
           "%d/%d: double %.4f (want %.4f), single %.4f (want %.4f) mesh periods", pairs[i][0],
           pairs[i][1], dbl, eps - 1, sgl, 2 - eps);
-    printf("  ok  %d/%d table: double-pair %.4f, single-pair %.4f mesh periods (eps %.4f)\n",
+    printf("  --  %d/%d table: double-pair %.4f, single-pair %.4f mesh periods (eps %.4f)\n",
            pairs[i][0], pairs[i][1], dbl, sgl, eps);
     hz_model_free(m);
   }
@@ -64,7 +64,7 @@ static void test_stiffness(void) {
   double per_width = t.k_mean / 25e-3 / 1e9; /* N/(mm um) = 1e9 N/m^2 */
   CHECK(per_width > 17 && per_width < 21, "mean stiffness per width %.2f N/(mm um), ISO 6336 band 17-21", per_width);
   CHECK(t.k_min / t.k_max > 0.5 && t.k_min / t.k_max < 0.7, "single/double pair ratio %.3f, ~0.6", t.k_min / t.k_max);
-  printf("  ok  seed pair: mean Km %.4g N/m = %.2f N/(mm um); min/max %.3f\n", t.k_mean, per_width, t.k_min / t.k_max);
+  printf("  --  seed pair: mean Km %.4g N/m = %.2f N/(mm um); min/max %.3f\n", t.k_mean, per_width, t.k_min / t.k_max);
   /* periodic with the mesh period */
   int per = t.n / 23;
   double worst = 0;
@@ -75,13 +75,13 @@ static void test_stiffness(void) {
   hz_model* m2 = mesh_model(nf, 1);
   hz_tvms t2 = tvms_of(m2);
   CHECK(t2.k_mean > 1.8 * t.k_mean, "without the fillet term: %.4g vs %.4g (physics.md 2.4: ~2.5x)", t2.k_mean, t.k_mean);
-  printf("  ok  without fillet foundation %.2fx stiffer\n", t2.k_mean / t.k_mean);
+  printf("  --  without fillet foundation %.2fx stiffer\n", t2.k_mean / t.k_mean);
   /* straight-line root angle: softer pinion fillet, softer mesh (~10%) */
   hz_override st[1] = {{"root_angle", "straight"}};
   hz_model* m3 = mesh_model(st, 1);
   hz_tvms t3 = tvms_of(m3);
   CHECK(t3.k_mean < 0.97 * t.k_mean && t3.k_mean > 0.8 * t.k_mean, "straight root angle: %.4g vs %.4g", t3.k_mean, t.k_mean);
-  printf("  ok  straight-line root angle: mesh %.1f%% softer\n", 100 * (1 - t3.k_mean / t.k_mean));
+  printf("  --  straight-line root angle: mesh %.1f%% softer\n", 100 * (1 - t3.k_mean / t.k_mean));
   hz_model_free(m);
   hz_model_free(m2);
   hz_model_free(m3);
@@ -121,7 +121,7 @@ static void test_spall(void) {
   CHECK(d1 == 1 && d2 == 1 && d3 == 1, "one dip per revolution, got %d, %d, %d", d1, d2, d3);
   CHECK(a2 > a1 && m2 < m1 && l2 > l1, "larger spall: deeper (%.3f < %.3f) and longer (%d > %d points) dip", m2, m1, l2, l1);
   CHECK(m3 == 0 && p3 == 0, "full-width spall: the pair carries nothing (min ratio %.3g, pair %.3g N/m)", m3, p3);
-  printf("  ok  spall 5x1 mm: min %.3f of healthy over %d pts; 12x2 mm: %.3f over %d; 25x2 mm (full width): %.3f\n",
+  printf("  --  spall 5x1 mm: min %.3f of healthy over %d pts; 12x2 mm: %.3f over %d; 25x2 mm (full width): %.3f\n",
          m1, l1, m2, l2, m3);
   /* a spall on a gear tooth: the table spans lcm(23, 84) mesh periods and dips once */
   hz_override g[3] = {{"spall_width_mm", "10"}, {"spall_length_mm", "1"}, {"spall_member", "gear"}};
@@ -213,7 +213,7 @@ static void test_energy(void) {
     fmin_ = fmin(fmin_, hzt_at(&s, i, 1));
   }
   CHECK(worst < 1e-6 * e0, "undamped pair, frozen stiffness: energy drift %.3g of %.4g J", worst / e0, e0);
-  printf("  ok  undamped pair, frozen Km: energy drift %.2g over 0.05 s (mesh force min %.3g N)\n", worst / e0, fmin_);
+  printf("  --  undamped pair, frozen Km: energy drift %.2g over 0.05 s (mesh force min %.3g N)\n", worst / e0, fmin_);
   hzt_series_free(&s);
   hz_model_free(m);
 }
@@ -229,7 +229,7 @@ static void jac_case(const char* what, const hz_override* sets, int n) {
   char rn[96], cn[96];
   CHECK(rep.worst_rel < 1e-5 && rep.missing == 0, "%s: worst %.3g at d %s / d %s, %d missing", what,
         rep.worst_rel, hz_state_name(m, rep.worst_row, rn, 96), hz_state_name(m, rep.worst_col, cn, 96), rep.missing);
-  printf("  ok  FD Jacobian %-34s worst rel. diff %.2g\n", what, rep.worst_rel);
+  printf("  --  FD Jacobian %-34s worst rel. diff %.2g\n", what, rep.worst_rel);
   free(y);
   hz_data_free(d);
   hz_model_free(m);
@@ -271,7 +271,7 @@ static void expect_error(const hz_override* sets, int n, const char* want) {
   hz_spec* s = hz_load_lua(hzt_path("tests/models/mesh_pair.lua"), sets, n, &err);
   hz_model* m = s ? hz_compile(s, &err) : NULL;
   CHECK(!m && strstr(err.msg, want), "want \"%s\", got \"%s\"", want, err.msg);
-  if (!m && strstr(err.msg, want)) printf("  ok  %s\n", strstr(err.msg, "element"));
+  if (!m && strstr(err.msg, want)) printf("  --  %s\n", strstr(err.msg, "element"));
   hz_model_free(m);
   hz_spec_free(s);
 }

@@ -19,7 +19,7 @@ static void check_model(const char* file, double tol) {
   CHECK(rep.worst_rel < tol, "%s: worst relative difference %.3g at d %s / d %s", file,
         rep.worst_rel, hz_state_name(m, rep.worst_row, rn, 96), hz_state_name(m, rep.worst_col, cn, 96));
   CHECK(rep.missing == 0, "%s: %d entries outside the pattern", file, rep.missing);
-  printf("  ok  %-40s worst rel. diff %.2g, nnz %d\n", file, rep.worst_rel, m->nnz);
+  printf("  --  %-40s worst rel. diff %.2g, nnz %d\n", file, rep.worst_rel, m->nnz);
   free(y);
   hz_data_free(d);
   hz_model_free(m);
@@ -76,7 +76,7 @@ static void checker_catches_a_wrong_jacobian(void) {
   CHECK(rep.worst_rel > 0.5 && rep.worst_row == 1 && rep.worst_col == 1,
         "wrong Jacobian not caught: worst %.3g at d %s / d %s", rep.worst_rel,
         hz_state_name(m, rep.worst_row, rn, 96), hz_state_name(m, rep.worst_col, cn, 96));
-  printf("  ok  checker flags a forgotten damping term: rel. diff %.2g at d %s / d %s\n",
+  printf("  --  checker flags a forgotten damping term: rel. diff %.2g at d %s / d %s\n",
          rep.worst_rel, hz_state_name(m, rep.worst_row, rn, 96), hz_state_name(m, rep.worst_col, cn, 96));
   hz_data_free(d);
   hz_model_free(m);

@@ -88,7 +88,7 @@ static void test_energy(void) {
   for (long i = 0; i < s.n; i++) worst = fmax(worst, fabs(hzt_at(&s, i, 0) - e0));
   CHECK(e0 > 0, "initial energy %g", e0);
   CHECK(worst < 1e-6 * e0, "undamped energy drifts by %.3g of %.6g J over 2 s", worst / e0, e0);
-  printf("  ok  undamped energy drift over 2 s (~40 periods)       %.3g (relative)\n", worst / e0);
+  printf("  --  undamped energy drift over 2 s (~40 periods)       %.3g (relative)\n", worst / e0);
   hzt_series_free(&s);
   hz_model_free(m);
 }
@@ -111,7 +111,7 @@ static void test_solver_agreement(void) {
     for (long k = 0; k < s[0].n && k < s[i].n; k++)
       for (int c = 0; c < 2; c++) worst = fmax(worst, fabs(hzt_at(&s[i], k, c) - hzt_at(&s[0], k, c)));
     CHECK(worst < 1e-8, "%s differs from cvode/klu by %g m (amplitude 1e-3 m)", names[i], worst);
-    printf("  ok  %-12s vs cvode/klu: max difference %.3g m\n", names[i], worst);
+    printf("  --  %-12s vs cvode/klu: max difference %.3g m\n", names[i], worst);
   }
   /* KLU and dense solve the same Newton systems: same steps */
   for (int i = 0; i < 4; i++) hzt_series_free(&s[i]);
