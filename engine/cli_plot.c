@@ -182,8 +182,8 @@ int hz_cmd_plot(int argc, char** argv) {
   snprintf(script, sizeof script, "%s/plot.gp", dir);
   FILE* gp = fopen(script, "w");
   if (!gp) return 3;
-  fprintf(gp, "set terminal %s size 1100,%d font 'sans,10'\nset output '%s'\n",
-          svg ? "svg enhanced" : "pngcairo", trend ? 500 : 900, out);
+  fprintf(gp, "set terminal %s size 1100,%d font 'sans,10'\nset termoption noenhanced\nset output '%s'\n",
+          svg ? "svg" : "pngcairo", trend ? 500 : 900, out);
   fprintf(gp, "set grid\nset key top right\n");
   int rc = 0;
   if (trend) {
@@ -214,8 +214,9 @@ int hz_cmd_plot(int argc, char** argv) {
     }
     fclose(d);
     fprintf(gp, "set multiplot layout 1,2 title '%s: %s against %s'\n", chan, at, trend);
-    fprintf(gp, "set xlabel '%s'\nset ylabel 'RMS'\nplot '%s' u 1:2 w lp pt 7 t 'RMS'\n", trend, path);
-    fprintf(gp, "set ylabel 'envelope amplitude'\nplot '%s' u 1:3 w lp pt 7 t '%d x %s'\n", path,
+    /* one point per parameter value, in order */
+    fprintf(gp, "set xlabel '%s'\nset ylabel 'RMS'\nplot '< sort -g %s' u 1:2 w lp pt 7 t 'RMS'\n", trend, path);
+    fprintf(gp, "set ylabel 'envelope amplitude'\nplot '< sort -g %s' u 1:3 w lp pt 7 t '%d x %s'\n", path,
             harmonic, at);
     fprintf(gp, "unset multiplot\n");
   } else {
@@ -258,7 +259,7 @@ int hz_cmd_plot(int argc, char** argv) {
           if (wanted(mk[j].label, keys) && strstr(mk[j].label, "GMF") == NULL) emax = fmax(emax, 3.2 * mk[j].hz);
       if (emax <= 0) emax = 500;
       fprintf(gp, "set xlabel 't (s)'\nset ylabel '%s'\nplot %s\n", chan, plots[0]);
-      fprintf(gp, "set xlabel 'frequency (Hz)'\nset ylabel 'amplitude'\nset logscale y\nplot %s\nunset logscale y\n", plots[1]);
+      fprintf(gp, "set xlabel 'frequency (Hz)'\nset ylabel 'amplitude'\nset logscale y\nset format y '10^{%%L}'\nset termoption enhanced\nplot %s\nunset logscale y\nset format y '%%g'\nset termoption noenhanced\n", plots[1]);
       /* mark the faulty elements' frequencies (and the mesh's); all when nothing is faulty;
        * a frequency already marked is not marked again */
       int any_faulty = 0;
