@@ -19,6 +19,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5-serial)
+find_package(Threads REQUIRED)
 
 # SUNDIALS (Debian 12: 6.4.1; 7.x adds sundials_core) and SuiteSparse KLU, by library name.
 set(HERTZ_SUNDIALS_LIBS)
@@ -45,7 +47,7 @@ target_include_directories(hertz_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_compile_definitions(hertz_core PRIVATE _DEFAULT_SOURCE)
 target_include_directories(hertz_core PRIVATE ${SUNDIALS_INCLUDE_DIR})
 target_link_libraries(hertz_core PUBLIC ${HERTZ_SUNDIALS_LIBS} ${KLU_LIBRARY} PkgConfig::LUA
-                      PkgConfig::YAML PkgConfig::FFTW m)
+                      PkgConfig::YAML PkgConfig::FFTW PkgConfig::HDF5 Threads::Threads m)
 
 # --- the command-line tool --------------------------------------------------------------------
 file(GLOB HERTZ_CLI_SOURCES CONFIGURE_DEPENDS engine/cli*.c)

@@ -1,14 +1,39 @@
 /*
  * analysis.c — spectra, envelope spectra and statistics (see hertz_analysis.h).
  * Plans are made with FFTW_ESTIMATE: no timing-dependent planning, so results are repeatable.
+ * FFTW's planner is not thread-safe (its execution is): planning is serialised here, so these
+ * functions may be called from sweep workers.
  */
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include <fftw3.h>
 
 #include "hertz_analysis.h"
+
+static pthread_mutex_t planner = PTHREAD_MUTEX_INITIALIZER;
+
+static fftw_plan plan_r2c(int n, double* in, fftw_complex* out) {
+  pthread_mutex_lock(&planner);
+  fftw_plan p = fftw_plan_dft_r2c_1d(n, in, out, FFTW_ESTIMATE);
+  pthread_mutex_unlock(&planner);
+  return p;
+}
+
+static fftw_plan plan_c2c(int n, fftw_complex* io, int sign) {
+  pthread_mutex_lock(&planner);
+  fftw_plan p = fftw_plan_dft_1d(n, io, io, sign, FFTW_ESTIMATE);
+  pthread_mutex_unlock(&planner);
+  return p;
+}
+
+static void destroy(fftw_plan p) {
+  pthread_mutex_lock(&planner);
+  fftw_destroy_plan(p);
+  pthread_mutex_unlock(&planner);
+}
 
 void hz_spectrum_free(hz_spectrum* s) {
   free(s->amp);
@@ -35,9 +60,9 @@ static int hann_spectrum(const double* x, long n, double fs, hz_spectrum* out) {
     in[i] = x[i] * w;
     wsum += w;
   }
-  fftw_plan p = fftw_plan_dft_r2c_1d((int)n, in, X, FFTW_ESTIMATE);
+  fftw_plan p = plan_r2c((int)n, in, X);
   fftw_execute(p);
-  fftw_destroy_plan(p);
+  destroy(p);
   for (int k = 0; k < out->nbin; k++) {
     double a = hypot(X[k][0], X[k][1]) / wsum;
     out->amp[k] = (k == 0 || (n % 2 == 0 && k == out->nbin - 1)) ? a : 2 * a;
@@ -65,8 +90,8 @@ int hz_envelope_spectrum(const double* x, long n, double fs, double lo, double h
     return -1;
   }
   for (long i = 0; i < n; i++) buf[i][0] = x[i], buf[i][1] = 0;
-  fftw_plan fwd = fftw_plan_dft_1d((int)n, buf, buf, FFTW_FORWARD, FFTW_ESTIMATE);
-  fftw_plan inv = fftw_plan_dft_1d((int)n, buf, buf, FFTW_BACKWARD, FFTW_ESTIMATE);
+  fftw_plan fwd = plan_c2c((int)n, buf, FFTW_FORWARD);
+  fftw_plan inv = plan_c2c((int)n, buf, FFTW_BACKWARD);
   fftw_execute(fwd);
   /* analytic signal of the band: keep positive frequencies in [lo, hi], doubled */
   for (long k = 0; k < n; k++) {
@@ -81,8 +106,8 @@ int hz_envelope_spectrum(const double* x, long n, double fs, double lo, double h
   for (long i = 0; i < n; i++) mean += env[i] = hypot(buf[i][0], buf[i][1]);
   mean /= (double)n;
   for (long i = 0; i < n; i++) env[i] -= mean;
-  fftw_destroy_plan(fwd);
-  fftw_destroy_plan(inv);
+  destroy(fwd);
+  destroy(inv);
   fftw_free(buf);
   int rc = hann_spectrum(env, n, fs, out);
   free(env);
@@ -135,4 +160,27 @@ void hz_signal_statistics(const double* x, long n, hz_signal_stats* st) {
   st->peak = peak;
   st->crest = st->rms > 0 ? peak / st->rms : 0;
   st->kurtosis = m2 > 0 ? m4 / (m2 * m2) : 0;
+}
+
+int hz_band_limit(double* x, long n, double fs, double lo, double hi) {
+  if (n < 2) return 0;
+  fftw_complex* buf = fftw_malloc((size_t)n * sizeof *buf);
+  if (!buf) return -1;
+  for (long i = 0; i < n; i++) buf[i][0] = x[i], buf[i][1] = 0;
+  fftw_plan fwd = plan_c2c((int)n, buf, FFTW_FORWARD);
+  fftw_plan inv = plan_c2c((int)n, buf, FFTW_BACKWARD);
+  fftw_execute(fwd);
+  for (long k = 0; k < n; k++) {
+    long kk = k <= n / 2 ? k : n - k; /* both halves of the spectrum */
+    double f = (double)kk * fs / (double)n;
+    double g = (f >= lo && f <= hi) ? 1.0 / (double)n : 0.0;
+    buf[k][0] *= g;
+    buf[k][1] *= g;
+  }
+  fftw_execute(inv);
+  for (long i = 0; i < n; i++) x[i] = buf[i][0];
+  destroy(fwd);
+  destroy(inv);
+  fftw_free(buf);
+  return 0;
 }

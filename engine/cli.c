@@ -436,6 +436,7 @@ static const char* MAIN_HELP =
     "  tvms MODEL.lua     a gear mesh's time-varying mesh stiffness over a revolution, as CSV\n"
     "  plot FILE...       waveform, spectrum and envelope figures (gnuplot), overlays and trends\n"
     "  compare H F        summary table: healthy vs faulty RMS and envelope lines\n"
+    "  sweep SWEEP.yaml   labelled datasets: every case of a sweep, in parallel, resumable\n"
     "  elements           list the element types and their parameters\n"
     "  --version          print the version\n";
 

@@ -31,8 +31,9 @@ int hz_cmd_analyze(int argc, char** argv);
 int hz_cmd_tvms(int argc, char** argv);
 int hz_cmd_plot(int argc, char** argv);
 int hz_cmd_compare(int argc, char** argv);
+int hz_cmd_sweep(int argc, char** argv);
 #define HZ_CLI_EXTRA_COMMANDS \
   {"freqs", hz_cmd_freqs}, {"analyze", hz_cmd_analyze}, {"tvms", hz_cmd_tvms}, {"plot", hz_cmd_plot}, \
-      {"compare", hz_cmd_compare}
+      {"compare", hz_cmd_compare}, {"sweep", hz_cmd_sweep}
 
 #endif

@@ -32,6 +32,9 @@ double hz_spectrum_peak(const hz_spectrum* s, double f, int tol_bins, double* at
 /* Median amplitude over (0, fmax] (fmax <= 0: whole spectrum). */
 double hz_spectrum_median(const hz_spectrum* s, double fmax);
 
+/* Ideal band-pass of x in place (keeps [lo, hi] Hz): a sensor's band limit.  0 or -1. */
+int hz_band_limit(double* x, long n, double fs, double lo, double hi);
+
 typedef struct hz_signal_stats {
   double mean, rms, peak, crest, kurtosis; /* rms and kurtosis about the mean */
 } hz_signal_stats;

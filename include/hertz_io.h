@@ -32,6 +32,19 @@ void hz_writer_abort(hz_writer* w);
 int hz_write_sidecar(const char* path, const char* data_file, hz_format fmt, const hz_model* m,
                      const hz_options* o, const hz_data* d, hz_error* err);
 
+/* HDF5: one file of 1-D float64 datasets, `t` and one per channel (with a `unit` attribute),
+ * and attributes on the root group (labels, parameters, sampling).  Written to a temporary name
+ * and renamed; no object timestamps, so the same content gives the same bytes.  Serialised
+ * internally: callable from several threads. */
+typedef struct hz_attr {
+  const char* key;
+  const char* text; /* a string attribute, or NULL for a number */
+  double num;
+} hz_attr;
+int hz_h5_write(const char* path, int nchan, const char* const* names, const char* const* units,
+                long n, const double* t, const double* data /* n x nchan */, const hz_attr* attrs,
+                int nattr, hz_error* err);
+
 const char* hz_solver_name(hz_solver s);
 const char* hz_linsol_name(hz_linsol s);
 const char* hz_kind_name(hz_state_kind k);

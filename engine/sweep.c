@@ -1,0 +1,375 @@
+/*
+ * sweep.c — reading a sweep file (libyaml document API, so every error names line:column and the
+ * key) and expanding it into cases.  See hertz_sweep.h for the schema.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <yaml.h>
+
+#include "hertz_sweep.h"
+#include "internal.h"
+#include "run_file.h"
+
+/* ---- random numbers ----------------------------------------------------------------------- */
+
+uint64_t hz_rng_next(uint64_t* x) {
+  uint64_t z = (*x += 0x9e3779b97f4a7c15ull);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+double hz_rng_uniform(uint64_t* x) { return (double)(hz_rng_next(x) >> 11) * 0x1.0p-53; }
+
+double hz_rng_normal(uint64_t* x) {
+  double u = hz_rng_uniform(x), v = hz_rng_uniform(x);
+  return sqrt(-2.0 * log(1.0 - u)) * cos(2.0 * M_PI * v);
+}
+
+uint64_t hz_rng_seed(uint64_t seed, const char* tag, uint64_t k) {
+  uint64_t h = 1469598103934665603ull ^ seed;
+  for (const char* c = tag; c && *c; c++) h = (h ^ (unsigned char)*c) * 1099511628211ull;
+  uint64_t s = h ^ (k * 0x9e3779b97f4a7c15ull);
+  hz_rng_next(&s);
+  return s;
+}
+
+/* ---- parsing ------------------------------------------------------------------------------ */
+
+typedef struct parse {
+  yaml_document_t doc;
+  const char* path;
+  hz_error* err;
+} parse;
+
+static int fail_at(parse* p, yaml_node_t* n, const char* fmt, ...) __attribute__((format(printf, 3, 4)));
+static int fail_at(parse* p, yaml_node_t* n, const char* fmt, ...) {
+  char msg[700];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(msg, sizeof msg, fmt, ap);
+  va_end(ap);
+  return hzu_error(p->err, HZ_ERR_INPUT, "%s:%zu:%zu: %s", p->path, n ? n->start_mark.line + 1 : 0,
+                   n ? n->start_mark.column + 1 : 0, msg);
+}
+
+static const char* scalar(yaml_node_t* n) {
+  return n && n->type == YAML_SCALAR_NODE ? (const char*)n->data.scalar.value : NULL;
+}
+
+static int number(parse* p, yaml_node_t* n, const char* what, double* out) {
+  const char* s = scalar(n);
+  char* end = NULL;
+  errno = 0;
+  double v = s ? strtod(s, &end) : 0;
+  if (!s || end == s || *end || errno == ERANGE || !isfinite(v))
+    return fail_at(p, n, "%s must be a number, got '%s'", what, s ? s : "(not a scalar)");
+  *out = v;
+  return 0;
+}
+
+static int check_keys(parse* p, yaml_node_t* map, const char* what, const char* const* keys) {
+  if (!map || map->type != YAML_MAPPING_NODE) return fail_at(p, map, "%s must be a mapping", what);
+  for (yaml_node_pair_t* kv = map->data.mapping.pairs.start; kv < map->data.mapping.pairs.top; kv++) {
+    yaml_node_t* k = yaml_document_get_node(&p->doc, kv->key);
+    const char* ks = scalar(k);
+    int ok = 0;
+    for (int i = 0; ks && keys[i]; i++) ok |= strcmp(keys[i], ks) == 0;
+    if (!ok) {
+      char known[256] = "";
+      for (int i = 0; keys[i]; i++) {
+        if (i) strncat(known, ", ", sizeof known - strlen(known) - 1);
+        strncat(known, keys[i], sizeof known - strlen(known) - 1);
+      }
+      return fail_at(p, k, "unknown key '%s' in %s (known: %s)", ks ? ks : "?", what, known);
+    }
+  }
+  return 0;
+}
+
+static char* fmt_num(double v) {
+  char b[40];
+  return hzu_strdup(hzu_fmt_double(v, b, sizeof b));
+}
+
+static int push_value(hz_sweep_axis* a, int* cap, char* v) {
+  if (!v || hzu_reserve(&a->values, cap, a->n + 1, sizeof *a->values)) return -1;
+  a->values[a->n++] = v;
+  return 0;
+}
+
+#define MAX_AXIS_VALUES 100000
+
+/* an axis: a list, or {range|linspace|uniform|normal|loguniform: [...], count: n} */
+static int parse_axis(parse* p, yaml_node_t* key, yaml_node_t* val, hz_sweep_axis* a, uint64_t seed) {
+  int cap = 0;
+  a->name = hzu_strdup(scalar(key));
+  a->line = (int)key->start_mark.line + 1;
+  a->col = (int)key->start_mark.column + 1;
+  if (val->type == YAML_SEQUENCE_NODE) {
+    for (yaml_node_item_t* it = val->data.sequence.items.start; it < val->data.sequence.items.top; it++) {
+      const char* s = scalar(yaml_document_get_node(&p->doc, *it));
+      if (!s) return fail_at(p, val, "axis '%s': values must be scalars", a->name);
+      if (push_value(a, &cap, hzu_strdup(s))) return hzu_error(p->err, HZ_ERR_MEMORY, "out of memory");
+    }
+    if (!a->n) return fail_at(p, val, "axis '%s' has no values", a->name);
+    return 0;
+  }
+  if (val->type == YAML_SCALAR_NODE) return push_value(a, &cap, hzu_strdup(scalar(val)));
+  static const char* keys[] = {"range", "linspace", "uniform", "normal", "loguniform", "count", NULL};
+  if (check_keys(p, val, "an axis", keys)) return 1;
+  yaml_node_t* count = hz_yaml_get(&p->doc, val, "count");
+  double nd = 0;
+  if (count && number(p, count, "count", &nd)) return 1;
+  const char* kinds[5] = {"range", "linspace", "uniform", "normal", "loguniform"};
+  int kind = -1;
+  yaml_node_t* args = NULL;
+  for (int i = 0; i < 5; i++) {
+    yaml_node_t* v = hz_yaml_get(&p->doc, val, kinds[i]);
+    if (v && kind >= 0) return fail_at(p, v, "axis '%s': give one of range, linspace, uniform, normal, loguniform", a->name);
+    if (v) kind = i, args = v;
+  }
+  if (kind < 0) return fail_at(p, val, "axis '%s': give a list, or one of range, linspace, uniform, normal, loguniform", a->name);
+  int want = kind == 0 ? 3 : kind == 1 ? 3 : 2;
+  double x[3] = {0, 0, 0};
+  int nx = 0;
+  if (args->type != YAML_SEQUENCE_NODE)
+    return fail_at(p, args, "axis '%s': %s takes a list of %d numbers", a->name, kinds[kind], want);
+  for (yaml_node_item_t* it = args->data.sequence.items.start; it < args->data.sequence.items.top; it++) {
+    if (nx == 3) return fail_at(p, args, "axis '%s': %s takes %d numbers", a->name, kinds[kind], want);
+    if (number(p, yaml_document_get_node(&p->doc, *it), kinds[kind], &x[nx++])) return 1;
+  }
+  if (nx != want) return fail_at(p, args, "axis '%s': %s takes %d numbers, got %d", a->name, kinds[kind], want, nx);
+  if (kind == 0) { /* range: start, stop, step (stop included) */
+    if (x[2] == 0) return fail_at(p, args, "axis '%s': range step is 0", a->name);
+    if ((x[1] - x[0]) * x[2] < 0) return fail_at(p, args, "axis '%s': range step %g never reaches %g from %g", a->name, x[2], x[1], x[0]);
+    double steps = floor((x[1] - x[0]) / x[2] + 1e-9);
+    if (steps + 1 > MAX_AXIS_VALUES) return fail_at(p, args, "axis '%s': %g values is too many", a->name, steps + 1);
+    for (long i = 0; i <= (long)steps; i++)
+      if (push_value(a, &cap, fmt_num(x[0] + (double)i * x[2]))) return hzu_error(p->err, HZ_ERR_MEMORY, "out of memory");
+    return 0;
+  }
+  if (kind == 1) {
+    long n = (long)x[2];
+    if (n < 1 || n != x[2] || n > MAX_AXIS_VALUES) return fail_at(p, args, "axis '%s': linspace needs a count >= 1", a->name);
+    for (long i = 0; i < n; i++)
+      if (push_value(a, &cap, fmt_num(n == 1 ? x[0] : x[0] + (x[1] - x[0]) * (double)i / (double)(n - 1))))
+        return hzu_error(p->err, HZ_ERR_MEMORY, "out of memory");
+    return 0;
+  }
+  long n = (long)nd;
+  if (!count || n < 1 || n != nd || n > MAX_AXIS_VALUES)
+    return fail_at(p, count ? count : val, "axis '%s': %s needs 'count' (a whole number >= 1)", a->name, kinds[kind]);
+  if (kind == 2 && !(x[1] > x[0])) return fail_at(p, args, "axis '%s': uniform needs low < high", a->name);
+  if (kind == 3 && !(x[1] > 0)) return fail_at(p, args, "axis '%s': normal needs sigma > 0", a->name);
+  if (kind == 4 && !(x[0] > 0 && x[1] > x[0])) return fail_at(p, args, "axis '%s': loguniform needs 0 < low < high", a->name);
+  uint64_t st = hz_rng_seed(seed, a->name, 0);
+  for (long i = 0; i < n; i++) {
+    double u = hz_rng_uniform(&st), v;
+    if (kind == 2) v = x[0] + (x[1] - x[0]) * u;
+    else if (kind == 3) v = x[0] + x[1] * hz_rng_normal(&st);
+    else v = exp(log(x[0]) + (log(x[1]) - log(x[0])) * u);
+    if (push_value(a, &cap, fmt_num(v))) return hzu_error(p->err, HZ_ERR_MEMORY, "out of memory");
+  }
+  return 0;
+}
+
+static int str_list(parse* p, yaml_node_t* n, const char* what, char*** out, int* count) {
+  if (n->type == YAML_SCALAR_NODE) {
+    *out = calloc(1, sizeof **out);
+    (*out)[0] = hzu_strdup(scalar(n));
+    *count = 1;
+    return 0;
+  }
+  if (n->type != YAML_SEQUENCE_NODE) return fail_at(p, n, "%s must be a list of names", what);
+  int cap = 0;
+  for (yaml_node_item_t* it = n->data.sequence.items.start; it < n->data.sequence.items.top; it++) {
+    const char* s = scalar(yaml_document_get_node(&p->doc, *it));
+    if (!s) return fail_at(p, n, "%s must be a list of names", what);
+    if (hzu_reserve(out, &cap, *count + 1, sizeof **out)) return hzu_error(p->err, HZ_ERR_MEMORY, "out of memory");
+    (*out)[(*count)++] = hzu_strdup(s);
+  }
+  return 0;
+}
+
+static int parse_root(parse* p, yaml_node_t* root, hz_sweep* s) {
+  static const char* keys[] = {"model", "set", "sim", "axes", "seed", "noise", "sensor_band", "labels", NULL};
+  if (!root) return hzu_error(p->err, HZ_ERR_INPUT, "%s: empty sweep file", p->path);
+  if (check_keys(p, root, "the sweep file", keys)) return 1;
+  double x;
+  yaml_node_t* n = hz_yaml_get(&p->doc, root, "seed");
+  if (n) {
+    if (number(p, n, "seed", &x)) return 1;
+    s->seed = (uint64_t)x;
+  }
+  n = hz_yaml_get(&p->doc, root, "model");
+  if (!scalar(n)) return fail_at(p, n ? n : root, "'model' (the model file) is required");
+  const char* m = scalar(n);
+  if (m[0] == '/' || access(m, R_OK) == 0) {
+    s->model = hzu_strdup(m);
+  } else { /* relative to the sweep file's folder */
+    const char* slash = strrchr(p->path, '/');
+    s->model = slash ? hzu_printf("%.*s/%s", (int)(slash - p->path), p->path, m) : hzu_strdup(m);
+  }
+  n = hz_yaml_get(&p->doc, root, "set");
+  if (n) {
+    if (n->type != YAML_MAPPING_NODE) return fail_at(p, n, "'set' must be a mapping of parameter: value");
+    int cap = 0, c2 = 0, c3 = 0;
+    for (yaml_node_pair_t* kv = n->data.mapping.pairs.start; kv < n->data.mapping.pairs.top; kv++) {
+      yaml_node_t* k = yaml_document_get_node(&p->doc, kv->key);
+      const char* v = scalar(yaml_document_get_node(&p->doc, kv->value));
+      if (!scalar(k) || !v) return fail_at(p, k, "'set' values must be scalars");
+      if (hzu_reserve(&s->set_name, &cap, s->nset + 1, sizeof *s->set_name) ||
+          hzu_reserve(&s->set_value, &c2, s->nset + 1, sizeof *s->set_value) ||
+          hzu_reserve(&s->set_line, &c3, s->nset + 1, sizeof *s->set_line))
+        return hzu_error(p->err, HZ_ERR_MEMORY, "out of memory");
+      s->set_name[s->nset] = hzu_strdup(scalar(k));
+      s->set_value[s->nset] = hzu_strdup(v);
+      s->set_line[s->nset] = (int)k->start_mark.line + 1;
+      s->nset++;
+    }
+  }
+  n = hz_yaml_get(&p->doc, root, "sim");
+  if (n) {
+    static const char* sk[] = {"settle", "duration", "fs", "channels", "rtol", "solver", "linsol", NULL};
+    if (check_keys(p, n, "sim", sk)) return 1;
+    const char* nk[4] = {"settle", "duration", "fs", "rtol"};
+    double* dst[4] = {&s->settle, &s->duration, &s->fs, &s->rtol};
+    for (int i = 0; i < 4; i++) {
+      yaml_node_t* v = hz_yaml_get(&p->doc, n, nk[i]);
+      if (!v) continue;
+      if (number(p, v, nk[i], dst[i])) return 1;
+      if (*dst[i] < 0 || (i > 0 && *dst[i] == 0)) return fail_at(p, v, "sim.%s must be > 0", nk[i]);
+    }
+    yaml_node_t* v = hz_yaml_get(&p->doc, n, "solver");
+    if (v) {
+      const char* sv = scalar(v);
+      if (!sv || (strcmp(sv, "cvode") && strcmp(sv, "ida"))) return fail_at(p, v, "sim.solver must be cvode or ida");
+      s->solver = strcmp(sv, "ida") == 0 ? HZ_IDA : HZ_CVODE;
+    }
+    v = hz_yaml_get(&p->doc, n, "linsol");
+    if (v) {
+      const char* sv = scalar(v);
+      if (!sv || (strcmp(sv, "klu") && strcmp(sv, "dense"))) return fail_at(p, v, "sim.linsol must be klu or dense");
+      s->linsol = strcmp(sv, "dense") == 0 ? HZ_DENSE : HZ_KLU;
+    }
+    v = hz_yaml_get(&p->doc, n, "channels");
+    if (v) {
+      s->chan_line = (int)v->start_mark.line + 1;
+      if (str_list(p, v, "sim.channels", &s->chan, &s->nchan)) return 1;
+    }
+  }
+  n = hz_yaml_get(&p->doc, root, "noise");
+  if (n) {
+    static const char* nk[] = {"snr_db", "seed", NULL};
+    if (check_keys(p, n, "noise", nk)) return 1;
+    yaml_node_t* v = hz_yaml_get(&p->doc, n, "snr_db");
+    if (!v) return fail_at(p, n, "noise needs snr_db");
+    if (number(p, v, "noise.snr_db", &s->snr_db)) return 1;
+    s->noise = 1;
+    s->noise_seed = s->seed ^ 0x6e6f697365ull; /* default: derived from the sweep's seed */
+    v = hz_yaml_get(&p->doc, n, "seed");
+    if (v) {
+      if (number(p, v, "noise.seed", &x)) return 1;
+      s->noise_seed = (uint64_t)x;
+    }
+  }
+  n = hz_yaml_get(&p->doc, root, "sensor_band");
+  if (n) {
+    double lohi[2];
+    int k = 0;
+    if (n->type != YAML_SEQUENCE_NODE) return fail_at(p, n, "sensor_band must be [low, high] in Hz");
+    for (yaml_node_item_t* it = n->data.sequence.items.start; it < n->data.sequence.items.top && k < 2; it++)
+      if (number(p, yaml_document_get_node(&p->doc, *it), "sensor_band", &lohi[k++])) return 1;
+    if (k != 2 || !(lohi[1] > lohi[0]) || lohi[0] < 0) return fail_at(p, n, "sensor_band must be [low, high] with 0 <= low < high");
+    s->band = 1;
+    s->band_lo = lohi[0];
+    s->band_hi = lohi[1];
+  }
+  n = hz_yaml_get(&p->doc, root, "labels");
+  if (n && str_list(p, n, "labels", &s->label, &s->nlabel)) return 1;
+  n = hz_yaml_get(&p->doc, root, "axes");
+  if (n) {
+    if (n->type != YAML_MAPPING_NODE) return fail_at(p, n, "'axes' must be a mapping of parameter: values");
+    int na = (int)(n->data.mapping.pairs.top - n->data.mapping.pairs.start);
+    s->axis = calloc((size_t)(na ? na : 1), sizeof *s->axis);
+    if (!s->axis) return hzu_error(p->err, HZ_ERR_MEMORY, "out of memory");
+    for (yaml_node_pair_t* kv = n->data.mapping.pairs.start; kv < n->data.mapping.pairs.top; kv++) {
+      yaml_node_t* k = yaml_document_get_node(&p->doc, kv->key);
+      if (!scalar(k)) return fail_at(p, k, "axis names must be parameter names");
+      for (int i = 0; i < s->naxis; i++)
+        if (strcmp(s->axis[i].name, scalar(k)) == 0) return fail_at(p, k, "axis '%s' appears twice", scalar(k));
+      for (int i = 0; i < s->nset; i++)
+        if (strcmp(s->set_name[i], scalar(k)) == 0) return fail_at(p, k, "'%s' is both in set and in axes", scalar(k));
+      if (parse_axis(p, k, yaml_document_get_node(&p->doc, kv->value), &s->axis[s->naxis++], s->seed)) return 1;
+    }
+  }
+  s->ncase = 1;
+  for (int i = 0; i < s->naxis; i++) {
+    s->ncase *= s->axis[i].n;
+    if (s->ncase > 100000000L) return fail_at(p, root, "the sweep has more than 1e8 cases");
+  }
+  return 0;
+}
+
+int hz_sweep_load(const char* path, hz_sweep* s, hz_error* err) {
+  memset(s, 0, sizeof *s);
+  s->solver = s->linsol = -1;
+  s->path = hzu_strdup(path);
+  FILE* f = fopen(path, "rb");
+  if (!f) return hzu_error(err, HZ_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
+  yaml_parser_t yp;
+  parse p = {.path = path, .err = err};
+  yaml_parser_initialize(&yp);
+  yaml_parser_set_input_file(&yp, f);
+  int rc;
+  if (!yaml_parser_load(&yp, &p.doc)) {
+    rc = hzu_error(err, HZ_ERR_INPUT, "%s:%zu:%zu: YAML syntax error: %s%s%s", path,
+                   yp.problem_mark.line + 1, yp.problem_mark.column + 1,
+                   yp.problem ? yp.problem : "?", yp.context ? " " : "", yp.context ? yp.context : "");
+  } else {
+    rc = parse_root(&p, yaml_document_get_root_node(&p.doc), s);
+    yaml_document_delete(&p.doc);
+  }
+  yaml_parser_delete(&yp);
+  fclose(f);
+  if (rc) hz_sweep_free(s);
+  return rc;
+}
+
+void hz_sweep_free(hz_sweep* s) {
+  for (int i = 0; i < s->nset; i++) free(s->set_name[i]), free(s->set_value[i]);
+  for (int i = 0; i < s->naxis; i++) {
+    for (int k = 0; k < s->axis[i].n; k++) free(s->axis[i].values[k]);
+    free(s->axis[i].values);
+    free(s->axis[i].name);
+  }
+  for (int i = 0; i < s->nchan; i++) free(s->chan[i]);
+  for (int i = 0; i < s->nlabel; i++) free(s->label[i]);
+  free(s->set_name);
+  free(s->set_value);
+  free(s->set_line);
+  free(s->axis);
+  free(s->chan);
+  free(s->label);
+  free(s->model);
+  free(s->path);
+  memset(s, 0, sizeof *s);
+}
+
+int hz_sweep_case(const hz_sweep* s, long k, hz_override* out) {
+  int n = 0;
+  for (int i = 0; i < s->nset; i++) out[n++] = (hz_override){s->set_name[i], s->set_value[i]};
+  long stride = s->ncase;
+  for (int i = 0; i < s->naxis; i++) { /* first axis slowest */
+    stride /= s->axis[i].n;
+    out[n++] = (hz_override){s->axis[i].name, s->axis[i].values[(k / stride) % s->axis[i].n]};
+  }
+  return n;
+}
