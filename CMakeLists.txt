@@ -54,6 +54,14 @@ file(GLOB HERTZ_CLI_SOURCES CONFIGURE_DEPENDS engine/cli*.c)
 add_executable(hertz ${HERTZ_CLI_SOURCES})
 target_compile_definitions(hertz PRIVATE _DEFAULT_SOURCE)
 target_link_libraries(hertz PRIVATE hertz_core)
+# MPI (OpenMPI from Debian): `mpirun -n N hertz sweep ...` distributes cases across ranks.
+# Only the command-line tool links it; the library stays MPI-free.
+find_package(MPI COMPONENTS C QUIET)
+if(MPI_C_FOUND)
+  target_compile_definitions(hertz PRIVATE HZ_WITH_MPI=1)
+  target_link_libraries(hertz PRIVATE MPI::MPI_C)
+  message(STATUS "hertz sweep: MPI support (${MPI_C_LIBRARIES})")
+endif()
 
 # --- tests --------------------------------------------------------------------------------------
 include(CTest)

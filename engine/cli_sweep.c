@@ -26,6 +26,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#ifdef HZ_WITH_MPI
+#include <mpi.h>
+#endif
+
 #include "cli.h"
 #include "hertz_analysis.h"
 #include "hertz_io.h"
@@ -483,8 +487,99 @@ static void remove_stale_temps(const char* dir) {
   closedir(d);
 }
 
+/* ---- MPI: rank 0 hands out case numbers, the other ranks run them -------------------------- */
+
+#ifdef HZ_WITH_MPI
+enum { TAG_ASK = 1, TAG_CASE = 2 };
+
+static int mpi_launched(void) {
+  return getenv("OMPI_COMM_WORLD_SIZE") || getenv("PMI_SIZE") || getenv("PMIX_RANK");
+}
+
+/* returns the exit status; called by every rank after load_job */
+static int mpi_sweep(sweep_job* J, const char* file, const char* out) {
+  int rank, size;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  int status = 0;
+  if (rank == 0) { /* validate, prepare the folder, find what is left to do */
+    J->validate_only = 1;
+    J->jobs = 1;
+    run_pool(J);
+    J->validate_only = 0;
+    if (J->first_bad >= 0) {
+      fprintf(stderr, "hertz: error: %s: case %ld is impossible: %s\n", file, J->first_bad, J->first_err.msg);
+      status = 1;
+    } else {
+      char sp[4200], dp[4200];
+      snprintf(sp, sizeof sp, "%s/sweep.yaml", out);
+      snprintf(dp, sizeof dp, "%s/dataset.yaml", out);
+      char* abs_model = realpath(J->sw.model, NULL);
+      char* info = hzu_printf("# written by hertz sweep; --merge reads the model from here\nhertz: %s\nmodel: %s\ncases: %ld\n",
+                              HZ_VERSION, abs_model ? abs_model : J->sw.model, J->sw.ncase);
+      free(abs_model);
+      if (mkdirs(out) || (!exists(sp) && copy_file(file, sp)) || (!exists(dp) && write_atomic(dp, info))) status = 3;
+      free(info);
+      remove_stale_temps(out);
+    }
+  }
+  MPI_Bcast(&status, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  if (status) return status;
+  J->t0 = hzu_wall_seconds();
+  long done = 0, failed = 0;
+  if (rank == 0) {
+    long next = 0, skipped = 0;
+    int stopped = 0;
+    while (stopped < size - 1) {
+      long msg;
+      MPI_Status st;
+      MPI_Recv(&msg, 1, MPI_LONG, MPI_ANY_SOURCE, TAG_ASK, MPI_COMM_WORLD, &st);
+      long k = -1;
+      while (next < J->ntodo) {
+        char rec[4200];
+        snprintf(rec, sizeof rec, "%s/case_%06ld.rec", out, J->todo[next]);
+        if (!exists(rec)) {
+          k = J->todo[next++];
+          break;
+        }
+        next++, skipped++;
+      }
+      if (k < 0) stopped++;
+      MPI_Send(&k, 1, MPI_LONG, st.MPI_SOURCE, TAG_CASE, MPI_COMM_WORLD);
+    }
+    if (skipped) fprintf(stderr, "hertz sweep: resumed, %ld cases were already done\n", skipped);
+  } else {
+    for (;;) {
+      long k, ask = rank;
+      MPI_Send(&ask, 1, MPI_LONG, 0, TAG_ASK, MPI_COMM_WORLD);
+      MPI_Recv(&k, 1, MPI_LONG, 0, TAG_CASE, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      if (k < 0) break;
+      run_case(J, k);
+    }
+    done = J->done;
+    failed = J->failed;
+  }
+  long tot[2] = {0, 0}, mine[2] = {done, failed};
+  MPI_Reduce(mine, tot, 2, MPI_LONG, MPI_SUM, 0, MPI_COMM_WORLD);
+  if (rank == 0) {
+    hz_error err = {0};
+    long missing = assemble(J, "manifest.csv", 0, 1, &err);
+    double el = hzu_wall_seconds() - J->t0;
+    printf("hertz sweep (MPI, %d ranks): %ld cases run in %.1f s (%.1f cases/min), %ld failed; %s/manifest.csv\n",
+           size, tot[0], el, el > 0 ? 60.0 * tot[0] / el : 0.0, tot[1], out);
+    status = missing < 0 ? 3 : missing ? hz_cli_fail(&err) : tot[1] ? 2 : 0;
+  }
+  MPI_Bcast(&status, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  return status;
+}
+#endif
+
 static const char* HELP =
     "usage: hertz sweep SWEEP.yaml --out DIR [--jobs N] [--shard I/N] [--dry-run]\n"
+#ifdef HZ_WITH_MPI
+    "       mpirun -n N hertz sweep SWEEP.yaml --out DIR   (rank 0 hands out cases)\n"
+#endif
+
     "       hertz sweep --merge DIR\n"
     "\n"
     "Runs every case of a sweep (the full factorial of its axes) and writes a dataset folder:\n"
@@ -545,6 +640,20 @@ int hz_cmd_sweep(int argc, char** argv) {
   J.todo = malloc((size_t)(J.sw.ncase ? J.sw.ncase : 1) * sizeof *J.todo);
   for (long k = 0; k < J.sw.ncase; k++)
     if (sn == 1 || k % sn == si) J.todo[J.ntodo++] = k;
+#ifdef HZ_WITH_MPI
+  if (mpi_launched() && !dry && out) {
+    int provided, size;
+    MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+    if (size > 1) {
+      int rc = mpi_sweep(&J, file, out);
+      free_job(&J);
+      MPI_Finalize();
+      return rc;
+    }
+    MPI_Finalize();
+  }
+#endif
   /* validate every case of this shard before writing anything */
   fprintf(stderr, "hertz sweep: %ld cases (%ld in this shard), %d axes; checking them...\n", J.sw.ncase, J.ntodo, J.sw.naxis);
   J.validate_only = 1;

@@ -13,6 +13,7 @@
  *      run-time assembly is a scatter through precomputed indices.
  */
 #include <math.h>
+#include <pthread.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -78,15 +79,29 @@ int hze_fail(hze_build* b, int p, const char* fmt, ...) {
   return HZ_ERR_INPUT;
 }
 
+/* A warning prints once per process: a sweep compiles the same model hundreds of times. */
+static pthread_mutex_t warn_lock = PTHREAD_MUTEX_INITIALIZER;
+static uint64_t warned[256];
+static int nwarned;
+
 void hze_warn(hze_build* b, int p, const char* fmt, ...) {
-  char msg[640];
+  char msg[640], line[1024];
   va_list ap;
   va_start(ap, fmt);
   vsnprintf(msg, sizeof msg, fmt, ap);
   va_end(ap);
   const hze_param* pp = param_of(b, p);
-  fprintf(stderr, "hertz: warning: %s: element '%s' (%s)%s%s%s: %s\n", b->se->src, b->se->name,
-          b->se->type->name, pp ? ": parameter '" : "", pp ? pp->name : "", pp ? "'" : "", msg);
+  snprintf(line, sizeof line, "hertz: warning: %s: element '%s' (%s)%s%s%s: %s\n", b->se->src,
+           b->se->name, b->se->type->name, pp ? ": parameter '" : "", pp ? pp->name : "",
+           pp ? "'" : "", msg);
+  uint64_t h = 1469598103934665603ull;
+  for (const char* c = line; *c; c++) h = (h ^ (unsigned char)*c) * 1099511628211ull;
+  pthread_mutex_lock(&warn_lock);
+  int seen = 0;
+  for (int i = 0; i < nwarned; i++) seen |= warned[i] == h;
+  if (!seen && nwarned < 256) warned[nwarned++] = h;
+  pthread_mutex_unlock(&warn_lock);
+  if (!seen) fputs(line, stderr);
 }
 
 static int bind_global(hze_build* b, int g, int role) {

@@ -98,7 +98,8 @@ else bad "SIGINT: rc $rc, $(cat "$work/err")"; fi
 
 # 5. MPI
 if command -v mpirun >/dev/null && "$HERTZ" sweep --help | grep -q "mpirun"; then
-  mpirun --allow-run-as-root --oversubscribe -n 2 "$HERTZ" sweep "$S/small.yaml" --out "$work/mpi" >/dev/null 2>"$work/err"
+  # OpenMPI keeps its allocations at exit: no leak check for this one command
+  ASAN_OPTIONS=detect_leaks=0 mpirun --allow-run-as-root --oversubscribe -n 2 "$HERTZ" sweep "$S/small.yaml" --out "$work/mpi" >/dev/null 2>"$work/err"
   if same_dataset "$work/a" "$work/mpi"; then ok "mpirun -n 2: same dataset"; else bad "mpirun: $(tail -3 "$work/err")"; fi
 else
   echo "  skip mpirun: $(command -v mpirun >/dev/null && echo 'this hertz was built without MPI support' || echo 'MPI is not installed')"
