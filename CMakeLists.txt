@@ -47,13 +47,19 @@ target_include_directories(hertz_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_compile_definitions(hertz_core PRIVATE _DEFAULT_SOURCE)
 target_include_directories(hertz_core PRIVATE ${SUNDIALS_INCLUDE_DIR})
 target_link_libraries(hertz_core PUBLIC ${HERTZ_SUNDIALS_LIBS} ${KLU_LIBRARY} PkgConfig::LUA
-                      PkgConfig::YAML PkgConfig::FFTW PkgConfig::HDF5 Threads::Threads m)
+                      PkgConfig::YAML PkgConfig::FFTW PkgConfig::HDF5 Threads::Threads ${CMAKE_DL_LIBS} m)
+include(GNUInstallDirs)
+set(HERTZ_PLUGIN_DIR "${CMAKE_INSTALL_FULL_LIBDIR}/hertz/plugins")
+target_compile_definitions(hertz_core PRIVATE HZ_PLUGIN_DIR="${HERTZ_PLUGIN_DIR}")
 
 # --- the command-line tool --------------------------------------------------------------------
 file(GLOB HERTZ_CLI_SOURCES CONFIGURE_DEPENDS engine/cli*.c)
 add_executable(hertz ${HERTZ_CLI_SOURCES})
 target_compile_definitions(hertz PRIVATE _DEFAULT_SOURCE)
-target_link_libraries(hertz PRIVATE hertz_core)
+# The whole engine goes into the binary and its symbols are exported (-rdynamic), so that element
+# plugins find every hze_* function in the program that loads them and link against nothing.
+target_link_libraries(hertz PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,hertz_core>")
+set_target_properties(hertz PROPERTIES ENABLE_EXPORTS ON)
 # MPI (OpenMPI from Debian): `mpirun -n N hertz sweep ...` distributes cases across ranks.
 # Only the command-line tool links it; the library stays MPI-free.
 find_package(MPI COMPONENTS C QUIET)
@@ -62,6 +68,17 @@ if(MPI_C_FOUND)
   target_link_libraries(hertz PRIVATE MPI::MPI_C)
   message(STATUS "hertz sweep: MPI support (${MPI_C_LIBRARIES})")
 endif()
+
+# --- install: the tool, the library and headers, the model library, pkg-config ----------------
+install(TARGETS hertz RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS hertz_core ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES include/hertz.h include/hertz_element.h include/hertz_io.h include/hertz_analysis.h
+              include/hertz_sweep.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hertz)
+install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hertz/models)
+install(DIRECTORY DESTINATION ${CMAKE_INSTALL_LIBDIR}/hertz/plugins)
+string(REPLACE ";" " " HERTZ_PC_SUNDIALS "${HERTZ_SUNDIALS_LIBS}")
+configure_file(hertz.pc.in ${CMAKE_CURRENT_BINARY_DIR}/hertz.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hertz.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 # --- tests --------------------------------------------------------------------------------------
 include(CTest)

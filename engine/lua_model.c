@@ -549,6 +549,20 @@ static int l_element_generic(lua_State* L) {
   return 1;
 }
 
+/* plugin "libfoo.so": load element types from the plugin path and define their constructors */
+static int l_plugin(lua_State* L) {
+  const char* name = luaL_checkstring(L, 1);
+  hz_error err = {0};
+  if (hz_load_plugin(name, &err)) return lfail(L, "%s", err.msg);
+  for (int i = 0; i < hz_type_count(); i++) {
+    const hze_type* t = hz_type_at(i);
+    lua_pushlightuserdata(L, (void*)t);
+    lua_pushcclosure(L, l_element, 1);
+    lua_setglobal(L, t->name);
+  }
+  return 0;
+}
+
 /* ---- channel{} and initial{} ------------------------------------------------------------ */
 
 static int l_channel(lua_State* L) {
@@ -752,7 +766,8 @@ static void open_sandbox(lua_State* L) {
                                  {"initial", l_initial}, {"element", l_element_generic},
                                  {"rpm", u_rpm},         {"mm", u_mm},
                                  {"um", u_um},           {"deg", u_deg},
-                                 {"to_rpm", u_to_rpm},   {NULL, NULL}};
+                                 {"to_rpm", u_to_rpm},   {"plugin", l_plugin},
+                                 {NULL, NULL}};
   for (const luaL_Reg* r = dsl; r->func; r++) {
     lua_pushcfunction(L, r->func);
     lua_setglobal(L, r->name);

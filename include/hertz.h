@@ -252,6 +252,11 @@ void hz_model_metadata(const hz_model* m, const double* mean_v, hz_meta_fn fn, v
 /* ---- element registry -------------------------------------------------------------------- */
 
 const hze_type* hz_find_type(const char* name);
+/* Load element types from a plugin.  `name` is a file name looked up in the plugin path
+ * (HERTZ_PLUGIN_PATH, ':'-separated, else the install's lib/hertz/plugins), or a path that must
+ * lie inside it.  Checks the ABI version and every type; rejects a name already taken.  Loading
+ * the same file twice is a no-op.  Process-wide and thread-safe; plugins stay loaded. */
+int hz_load_plugin(const char* name, hz_error* err);
 int hz_type_count(void);
 const hze_type* hz_type_at(int i);
 

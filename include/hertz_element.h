@@ -194,6 +194,26 @@ typedef struct hze_type {
 /* hze_type.flags */
 #define HZE_TYPE_CREATES_DOFS 1u /* declare() calls hze_new_dof; compiled before all others */
 
+/* ---- out-of-tree elements --------------------------------------------------------------- */
+
+/* A plugin (a shared object) exports one symbol, `hze_plugin_entry`, of this type:
+ *
+ *     static const hze_type* const types[] = {&my_spring_type};
+ *     HZE_PLUGIN(types);
+ *
+ * Build it against the installed headers: cc -shared -fPIC $(pkg-config --cflags hertz) ...
+ * It links against nothing: the hze_* functions come from the program that loads it. */
+typedef struct hze_plugin {
+  int abi_version;              /* HZE_ABI_VERSION */
+  int ntypes;
+  const hze_type* const* types; /* (ntypes) */
+} hze_plugin;
+
+#define HZE_PLUGIN_SYMBOL "hze_plugin_entry"
+#define HZE_PLUGIN(types_array)                                                               \
+  __attribute__((visibility("default"))) const hze_plugin hze_plugin_entry = {                \
+      HZE_ABI_VERSION, (int)(sizeof(types_array) / sizeof((types_array)[0])), (types_array)}
+
 #ifdef __cplusplus
 }
 #endif
