@@ -24,7 +24,7 @@ find_package(Threads REQUIRED)
 
 # SUNDIALS (Debian 12: 6.4.1; 7.x adds sundials_core) and SuiteSparse KLU, by library name.
 set(HERTZ_SUNDIALS_LIBS)
-foreach(lib cvode ida nvecserial sunlinsolklu sunlinsoldense sunmatrixsparse sunmatrixdense)
+foreach(lib cvode ida arkode nvecserial sunlinsolklu sunlinsoldense sunmatrixsparse sunmatrixdense)
   find_library(SUNDIALS_${lib}_LIBRARY sundials_${lib} REQUIRED)
   list(APPEND HERTZ_SUNDIALS_LIBS ${SUNDIALS_${lib}_LIBRARY})
 endforeach()

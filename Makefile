@@ -26,3 +26,10 @@ format:
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD)
+
+# Solver benchmarks (issue 7): tables, JSON and figures in bench/results/.  `make bench-quick` is what CI runs.
+.PHONY: bench bench-quick
+bench: build
+	bench/run --build $(BUILD)
+bench-quick: build
+	bench/run --quick --build $(BUILD)

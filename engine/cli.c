@@ -92,7 +92,7 @@ void hz_cli_unload(hz_cli_model* cm) {
 
 static const char* RUN_HELP =
     "usage: hertz run MODEL.lua [--set NAME=VALUE]... [--t-end S] [--settle S] [--fs HZ]\n"
-    "                 [--out FILE.csv|FILE.npy] [--solver cvode|ida] [--linsol klu|dense]\n"
+    "                 [--out FILE.csv|FILE.npy] [--solver cvode|ida|erk] [--linsol klu|dense]\n"
     "                 [--rtol R] [--atol KIND=A]... [--max-steps N] [--fd-jacobian] [--quiet]\n"
     "       hertz run --from RUN.csv.yaml [--out FILE] [other flags override]\n"
     "\n"
@@ -102,6 +102,7 @@ static const char* RUN_HELP =
     "--out <model>.csv; cvode + klu; rtol 1e-6.  KIND is displacement, angle, velocity or\n"
     "angular_velocity; the default atol is rtol times 1e-6 m, 1e-3 rad, 1e-3 m/s, 0.1 rad/s.\n"
     "--fd-jacobian (with --linsol dense) lets SUNDIALS difference the Jacobian, for comparison.\n"
+    "--solver erk: explicit Runge-Kutta (ARKODE, Verner 8(7)), no Jacobian; for benchmarks.\n"
     "--from repeats an earlier run from its sidecar: the same model, parameters and solver\n"
     "settings give a bit-identical data file.\n";
 
@@ -124,9 +125,9 @@ static int parse_solver_flags(const char* cmd, int argc, char** argv, int* i, hz
     return 0;
   }
   if (strcmp(a, "--solver") == 0) {
-    if (!v || (strcmp(v, "cvode") && strcmp(v, "ida")))
-      return hz_cli_usage_error(cmd, "--solver must be cvode or ida, got '%s'", v ? v : "");
-    o->solver = strcmp(v, "ida") == 0 ? HZ_IDA : HZ_CVODE;
+    if (!v || (strcmp(v, "cvode") && strcmp(v, "ida") && strcmp(v, "erk")))
+      return hz_cli_usage_error(cmd, "--solver must be cvode, ida or erk, got '%s'", v ? v : "");
+    o->solver = strcmp(v, "ida") == 0 ? HZ_IDA : strcmp(v, "erk") == 0 ? HZ_ERK : HZ_CVODE;
     ++*i;
     return 0;
   }
@@ -205,7 +206,10 @@ static int from_sidecar(const char* path, hz_cli_model* cm, hz_options* o) {
       else o->max_steps = (long)x;
     }
     yaml_node_t* v = hz_yaml_get(&doc, solver, "integrator");
-    if (v) o->solver = strcmp((char*)v->data.scalar.value, "ida") == 0 ? HZ_IDA : HZ_CVODE;
+    if (v) {
+      const char* sv = (char*)v->data.scalar.value;
+      o->solver = strcmp(sv, "ida") == 0 ? HZ_IDA : strcmp(sv, "erk") == 0 ? HZ_ERK : HZ_CVODE;
+    }
     v = hz_yaml_get(&doc, solver, "linear_solver");
     if (v) o->linsol = strcmp((char*)v->data.scalar.value, "dense") == 0 ? HZ_DENSE : HZ_KLU;
     v = hz_yaml_get(&doc, solver, "jacobian");
@@ -302,7 +306,7 @@ static int cmd_run(int argc, char** argv) {
     printf("wrote %s (%ld samples x %d channels) and %s.yaml; %s/%s: %ld steps, %ld RHS, %ld "
            "Jacobians, %.3f s wall (%.1fx real time)\n",
            out, s->samples, cm.model->nchan, out, hz_solver_name(o.solver),
-           hz_linsol_name(o.linsol), s->steps, s->rhs_evals, s->jac_evals, s->wall_s,
+           o.solver == HZ_ERK ? "explicit" : hz_linsol_name(o.linsol), s->steps, s->rhs_evals, s->jac_evals, s->wall_s,
            (o.settle + o.t_end) / (s->wall_s > 0 ? s->wall_s : 1e-9));
   hz_cli_unload(&cm);
   return 0;

@@ -162,6 +162,7 @@ typedef struct hz_sampler {
 int hz_run_cvode(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler* s,
                  hz_error* err);
 int hz_run_ida(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler* s, hz_error* err);
+int hz_run_erk(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler* s, hz_error* err);
 /* Shared: record one sample at (t, y); returns 0 or non-zero to stop. */
 int hz_sampler_take(hz_sampler* s, double t, const double* y);
 long hz_sample_count(const hz_options* o);

@@ -15,7 +15,7 @@
 #include "hertz_io.h"
 #include "internal.h"
 
-const char* hz_solver_name(hz_solver s) { return s == HZ_IDA ? "ida" : "cvode"; }
+const char* hz_solver_name(hz_solver s) { return s == HZ_IDA ? "ida" : s == HZ_ERK ? "erk" : "cvode"; }
 const char* hz_linsol_name(hz_linsol s) { return s == HZ_DENSE ? "dense" : "klu"; }
 const char* hz_kind_name(hz_state_kind k) {
   static const char* names[HZ_NKIND] = {"displacement", "angle", "velocity", "angular_velocity",
@@ -215,9 +215,9 @@ int hz_write_sidecar(const char* path, const char* data_file, hz_format fmt, con
 
   str(&y, "solver");
   map_begin(&y, 0);
-  kv_str(&y, "integrator", o->solver == HZ_IDA ? "ida" : "cvode");
-  kv_str(&y, "method", "bdf");
-  kv_str(&y, "linear_solver", hz_linsol_name(o->linsol));
+  kv_str(&y, "integrator", hz_solver_name(o->solver));
+  kv_str(&y, "method", o->solver == HZ_ERK ? "erk-verner-8" : "bdf");
+  kv_str(&y, "linear_solver", o->solver == HZ_ERK ? "none" : hz_linsol_name(o->linsol));
   kv_str(&y, "jacobian", o->fd_jacobian && o->linsol == HZ_DENSE ? "finite-difference" : "analytic");
   kv_num(&y, "rtol", o->rtol);
   str(&y, "atol");

@@ -104,7 +104,7 @@ int hz_run(const hz_model* m, hz_data* d, const hz_options* o, hz_sample_fn fn, 
     return hzu_error(err, HZ_ERR_INPUT,
                      "need fs > 0, t_end > 0 and settle >= 0 (got fs %g, t_end %g, settle %g)",
                      o->fs, o->t_end, o->settle);
-  if (m->ncon && o->solver == HZ_CVODE) {
+  if (m->ncon && o->solver != HZ_IDA) {
     int e = 0;
     while (e < m->nelem && !m->elem_connum[e]) e++;
     return hzu_error(err, HZ_ERR_INPUT,
@@ -127,7 +127,10 @@ int hz_run(const hz_model* m, hz_data* d, const hz_options* o, hz_sample_fn fn, 
   hz_initial_state(m, d->y);
   double t0 = hzu_wall_seconds();
   int rc = hz_consistent_multipliers(m, d, 0.0, d->y, err);
-  if (!rc) rc = o->solver == HZ_IDA ? hz_run_ida(m, d, o, &s, err) : hz_run_cvode(m, d, o, &s, err);
+  if (!rc)
+    rc = o->solver == HZ_IDA   ? hz_run_ida(m, d, o, &s, err)
+         : o->solver == HZ_ERK ? hz_run_erk(m, d, o, &s, err)
+                               : hz_run_cvode(m, d, o, &s, err);
   d->stats.wall_s = hzu_wall_seconds() - t0;
   d->stats.samples = s.nsamples;
   if (s.nsamples)

@@ -143,7 +143,7 @@ typedef struct hz_model {
 
 /* ---- solver options and statistics ------------------------------------------------------ */
 
-typedef enum hz_solver { HZ_CVODE = 0, HZ_IDA = 1 } hz_solver;
+typedef enum hz_solver { HZ_CVODE = 0, HZ_IDA = 1, HZ_ERK = 2 } hz_solver;
 typedef enum hz_linsol { HZ_KLU = 0, HZ_DENSE = 1 } hz_linsol;
 
 /* State kinds for default absolute tolerances. */

@@ -55,7 +55,7 @@ expect_error "numerical blow-up" 2 "element 'unstable' (spring, $BAD/blowup.lua:
 expect_error "missing model file" 3 "cannot open model file" -- run "$work/nope.lua" $O
 expect_error "bad --out format" 1 "unknown format (use .csv or .npy)" -- run "$SRC/models/examples/two_mass.lua" --out "$work/out.txt"
 expect_error "unknown flag" 1 "unknown argument '--frobnicate'" -- run "$SRC/models/examples/two_mass.lua" --frobnicate
-expect_error "bad --solver" 1 "--solver must be cvode or ida" -- run "$SRC/models/examples/two_mass.lua" --solver rk4 $O
+expect_error "bad --solver" 1 "--solver must be cvode, ida or erk" -- run "$SRC/models/examples/two_mass.lua" --solver rk4 $O
 expect_error "constraint needs ida" 1 "use --solver ida" -- run "$SRC/tests/models/drive_ida.lua" $O
 expect_error "too much work" 2 "too much work" -- run "$SRC/models/examples/two_mass.lua" --max-steps 3 $O
 
