@@ -3,7 +3,8 @@
 BUILD ?= build
 ASAN_BUILD ?= build-asan
 
-.PHONY: all build run test test-asan check-example clean format
+.PHONY: all build run test test-asan install clean format
+PREFIX ?= /usr/local
 
 all: build
 
@@ -20,6 +21,10 @@ test: build
 test-asan:
 	@scripts/setup.sh $(ASAN_BUILD) -DHERTZ_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1 ctest --output-on-failure -j2
+
+# Library, headers, the hertz binary, the Lua model library and hertz.pc under $(PREFIX).
+install: build
+	cmake --install $(BUILD) --prefix $(PREFIX)
 
 format:
 	clang-format -i engine/*.c engine/*.h elements/*.c elements/*.h include/*.h tests/*.c tests/*.h

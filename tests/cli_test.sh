@@ -95,6 +95,18 @@ rows=$(($(wc -l <"$work/r1.csv") - 1))
 hdr=$(head -1 "$work/r1.csv")
 if [ "$rows" -eq 2000 ] && [ "$hdr" = "t,x1,x2,a2,f2" ]; then ok "csv: header '$hdr', $rows rows"; else bad "csv: header '$hdr', $rows rows"; fi
 
+# figures: written, not empty, real PNG / SVG
+"$HERTZ" run "$SRC/models/examples/two_mass.lua" --out "$work/p1.csv" -q
+"$HERTZ" run "$SRC/models/examples/two_mass.lua" --set k=2e4 --out "$work/p2.csv" -q
+"$HERTZ" plot "$work/p1.csv" "$work/p2.csv" --channel x1 --band 1:500 --out "$work/fig.png" >/dev/null 2>&1
+"$HERTZ" plot "$work/p1.csv" "$work/p2.csv" --channel x1 --out "$work/trend.svg" --trend k --at nothing.here >/dev/null 2>"$work/err"
+if [ "$(head -c 8 "$work/fig.png" | od -An -tx1 | tr -d ' ')" = "89504e470d0a1a0a" ] && [ "$(stat -c %s "$work/fig.png")" -gt 20000 ]; then
+  ok "plot writes a PNG ($(stat -c %s "$work/fig.png") bytes)"
+else bad "plot PNG"; fi
+grep -q "no frequency 'nothing.here'" "$work/err" && ok "plot --trend names a missing frequency" || bad "plot trend error: $(cat "$work/err")"
+"$HERTZ" plot "$work/p1.csv" --channel x1 --band 1:500 --out "$work/fig.svg" >/dev/null 2>&1
+grep -q "<svg" "$work/fig.svg" 2>/dev/null && [ "$(stat -c %s "$work/fig.svg")" -gt 20000 ] && ok "plot writes an SVG" || bad "plot SVG"
+
 # reproducibility: the reference model's sidecar records every declared parameter, and a rerun
 # from it gives the same data file
 G=$SRC/models/gearbox_24dof.lua

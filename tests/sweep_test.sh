@@ -119,5 +119,23 @@ expect "unknown parameter" unknown_param.yaml "unknown_param.yaml:4:3: axes: the
 expect "range with step 0" step_zero.yaml "step_zero.yaml:3:28: axis 'defect_width_mm': range step is 0"
 expect "impossible defect" impossible.yaml "case 1 (defect_width_mm=200) is impossible"
 
+# 7. the issue's minimal form, verbatim (paths relative to the checkout)
+if (cd "$SRC" && "$HERTZ" sweep tests/sweeps/issue_form.yaml --dry-run 2>/dev/null) | grep -q "^18 cases, all valid$"; then
+  ok "the minimal sweep form works: 18 cases (3 defects x 3 widths x 2 random speeds) all valid"
+else bad "the minimal sweep form"; fi
+
+# 8. a failing case is recorded with its error; the others run; exit status 2
+"$HERTZ" sweep "$S/failing.yaml" --out "$work/fail" >/dev/null 2>"$work/err"
+rc=$?
+if [ $rc -eq 2 ] && "$PY" - "$work/fail" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1] + "/manifest.csv")))
+st = [r["status"] for r in rows]
+assert st == ["ok", "failed", "ok"], st
+assert "non-finite force" in rows[1]["message"] and rows[1]["file"] == "", rows[1]
+PY
+then ok "a failing case is recorded as failed with its error, the others complete (exit 2)"
+else bad "failing case: rc $rc $(cat "$work/err")"; fi
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
