@@ -116,6 +116,8 @@ typedef struct bearing {
   double ki, ko; /* inner and outer contact stiffness (metadata) */
   int ndef;
   defect def[MAX_DEFECTS];
+  double* ci; /* (nb) cos and sin of 2 pi i / Nb: each ball is the cage angle plus a fixed */
+  double* si; /* rotation, so one sincos per evaluation places all the balls */
 } bearing;
 
 /* ---- contact stiffness (physics.md 3.1) ------------------------------------------------- */
@@ -265,12 +267,27 @@ static int declare(hze_build* b, void** impl) {
     }
     df->drop = fmin(r[D_DEPTH], fmax(drop, 0.0));
   }
+  s->ci = malloc((size_t)s->nb * sizeof *s->ci);
+  s->si = malloc((size_t)s->nb * sizeof *s->si);
+  if (!s->ci || !s->si) return hze_fail(b, -1, "out of memory");
+  for (int i = 0; i < s->nb; i++) {
+    s->ci[i] = cos(2.0 * M_PI * i / s->nb);
+    s->si[i] = sin(2.0 * M_PI * i / s->nb);
+  }
   hze_output(b, "fx", "N");
   hze_output(b, "fy", "N");
   hze_output(b, "balls_in_contact", "");
   hze_output(b, "max_ball_load", "N");
   hze_output(b, "balls_on_defect", "");
   return 0;
+}
+
+static void destroy(void* impl) {
+  bearing* s = impl;
+  if (!s) return;
+  free(s->ci);
+  free(s->si);
+  free(s);
 }
 
 /* ---- per-ball kinematics ------------------------------------------------------------------- */
@@ -325,15 +342,27 @@ typedef struct ball {
 
 static double loc(const double* x, int i) { return i >= 0 ? x[i] : 0.0; }
 
-static void ball_state(const bearing* s, const hze_eval* ev, int i, ball* b) {
-  double th = shaft_angle(s, ev);
-  double phi = s->cage * th + s->phase + 2.0 * M_PI * i / s->nb;
+/* what all balls share in one evaluation: shaft angle, cage angle and its cosine and sine */
+typedef struct cage_state {
+  double th, base, c0, s0;
+} cage_state;
+
+static void cage_at(const bearing* s, const hze_eval* ev, cage_state* k) {
+  k->th = shaft_angle(s, ev);
+  k->base = s->cage * k->th + s->phase;
+  k->c0 = cos(k->base);
+  k->s0 = sin(k->base);
+}
+
+static void ball_state(const bearing* s, const hze_eval* ev, const cage_state* k, int i, ball* b) {
+  double th = k->th;
   double dx = ev->q[s->xi] - loc(ev->q, s->xo), dy = ev->q[s->yi] - loc(ev->q, s->yo);
   double dvx = ev->v[s->xi] - loc(ev->v, s->xo), dvy = ev->v[s->yi] - loc(ev->v, s->yo);
-  double dd;
-  b->c = cos(phi);
-  b->s = sin(phi);
-  b->delta = dx * b->c + dy * b->s - s->half_clear - defect_drop(s, i, phi, th, &dd);
+  double dd = 0, drop = 0;
+  b->c = k->c0 * s->ci[i] - k->s0 * s->si[i]; /* cos(base + 2 pi i / Nb) */
+  b->s = k->s0 * s->ci[i] + k->c0 * s->si[i];
+  if (s->ndef) drop = defect_drop(s, i, k->base + 2.0 * M_PI * i / s->nb, th, &dd);
+  b->delta = dx * b->c + dy * b->s - s->half_clear - drop;
   b->ddelta_dth = s->cage * (-dx * b->s + dy * b->c) - dd;
   b->rate = dvx * b->c + dvy * b->s; /* the term from dphi/dt is neglected (3.3) */
   b->drate_dth = s->cage * (-dvx * b->s + dvy * b->c);
@@ -350,9 +379,11 @@ static void forces(const void* impl, const hze_eval* ev, double* f, double* g) {
   (void)g;
   const bearing* s = impl;
   double fx = 0, fy = 0;
+  cage_state k;
+  cage_at(s, ev, &k);
   for (int i = 0; i < s->nb; i++) {
     ball b;
-    ball_state(s, ev, i, &b);
+    ball_state(s, ev, &k, i, &b);
     fx += b.q * b.c;
     fy += b.q * b.s;
   }
@@ -368,9 +399,11 @@ static void jacobian(const void* impl, const hze_eval* ev, hze_jac* jac) {
   const int rows[4] = {s->xi, s->yi, s->xo, s->yo};
   const double rsign[4] = {-1, -1, 1, 1};
   const int cols[5] = {s->xi, s->yi, s->xo, s->yo, s->th};
+  cage_state k;
+  cage_at(s, ev, &k);
   for (int i = 0; i < s->nb; i++) {
     ball b;
-    ball_state(s, ev, i, &b);
+    ball_state(s, ev, &k, i, &b);
     if (!b.loaded) continue;
     double kq = 1.5 * s->k * sqrt(b.delta);
     double dq[5] = {kq * b.c, kq * b.s, -kq * b.c, -kq * b.s,
@@ -395,9 +428,11 @@ static void outputs(const void* impl, const hze_eval* ev, double* out) {
   const bearing* s = impl;
   double fx = 0, fy = 0, qmax = 0, th = shaft_angle(s, ev), dd;
   int nc = 0, on = 0;
+  cage_state k;
+  cage_at(s, ev, &k);
   for (int i = 0; i < s->nb; i++) {
     ball b;
-    ball_state(s, ev, i, &b);
+    ball_state(s, ev, &k, i, &b);
     fx += b.q * b.c;
     fy += b.q * b.s;
     nc += b.q > 0;
@@ -416,9 +451,11 @@ static void outputs(const void* impl, const hze_eval* ev, double* out) {
 static double energy(const void* impl, const hze_eval* ev) {
   const bearing* s = impl;
   double e = 0;
+  cage_state k;
+  cage_at(s, ev, &k);
   for (int i = 0; i < s->nb; i++) {
     ball b;
-    ball_state(s, ev, i, &b);
+    ball_state(s, ev, &k, i, &b);
     if (b.delta > 0) e += 0.4 * s->k * b.delta * b.delta * sqrt(b.delta);
   }
   return e;
@@ -459,7 +496,7 @@ const hze_type hze_ball_bearing_type = {
     .nparam = NPARAM,
     .check = check,
     .declare = declare,
-    .destroy = free,
+    .destroy = destroy,
     .forces = forces,
     .jacobian = jacobian,
     .outputs = outputs,
