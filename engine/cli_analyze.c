@@ -18,48 +18,7 @@
 #include "hertz_analysis.h"
 #include "run_file.h"
 
-typedef struct freq {
-  char elem[64], key[24];
-  double hz;
-} freq;
-
-/* elements -> <name> -> metadata -> <key> -> {value, unit: Hz} */
-static int sidecar_freqs(const char* path, freq* out, int max) {
-  FILE* f = fopen(path, "rb");
-  if (!f) return 0;
-  yaml_parser_t p;
-  yaml_document_t doc;
-  yaml_parser_initialize(&p);
-  yaml_parser_set_input_file(&p, f);
-  int n = 0;
-  if (!yaml_parser_load(&p, &doc)) goto done;
-  yaml_node_t* root = yaml_document_get_root_node(&doc);
-  if (!root || root->type != YAML_MAPPING_NODE) goto free_doc;
-  yaml_node_t* elems = hz_yaml_get(&doc, root, "elements");
-  if (!elems || elems->type != YAML_MAPPING_NODE) goto free_doc;
-  for (yaml_node_pair_t* e = elems->data.mapping.pairs.start; e < elems->data.mapping.pairs.top; e++) {
-    yaml_node_t* name = yaml_document_get_node(&doc, e->key);
-    yaml_node_t* meta = hz_yaml_get(&doc, yaml_document_get_node(&doc, e->value), "metadata");
-    if (!meta || meta->type != YAML_MAPPING_NODE) continue;
-    for (yaml_node_pair_t* kv = meta->data.mapping.pairs.start; kv < meta->data.mapping.pairs.top; kv++) {
-      yaml_node_t* key = yaml_document_get_node(&doc, kv->key);
-      yaml_node_t* val = yaml_document_get_node(&doc, kv->value);
-      yaml_node_t* unit = hz_yaml_get(&doc, val, "unit");
-      yaml_node_t* v = hz_yaml_get(&doc, val, "value");
-      if (!unit || !v || strcmp((char*)unit->data.scalar.value, "Hz") != 0 || n == max) continue;
-      snprintf(out[n].elem, sizeof out[n].elem, "%s", (char*)name->data.scalar.value);
-      snprintf(out[n].key, sizeof out[n].key, "%s", (char*)key->data.scalar.value);
-      out[n].hz = strtod((char*)v->data.scalar.value, NULL);
-      n++;
-    }
-  }
-free_doc:
-  yaml_document_delete(&doc);
-done:
-  yaml_parser_delete(&p);
-  fclose(f);
-  return n;
-}
+typedef hz_sidecar_freq freq;
 
 typedef struct line {
   double f, a;
@@ -132,10 +91,8 @@ int hz_cmd_analyze(int argc, char** argv) {
     return 1;
   }
   double med = hz_spectrum_median(&env, 0);
-  char side[4200];
-  snprintf(side, sizeof side, "%s.yaml", file);
   freq fr[64];
-  int nf = sidecar_freqs(side, fr, 64);
+  int nf = hz_sidecar_freqs(file, fr, 64, NULL, NULL);
   line ls[10], le[10];
   int nls = top_lines(&sp, 1.0, ls, 10), nle = top_lines(&env, 1.0, le, 10);
 
@@ -245,10 +202,8 @@ int hz_cmd_compare(int argc, char** argv) {
   hz_signal_stats sh, sf;
   if (envelope_of(files[0], chan, lo, hi, &eh, &sh)) return 1;
   if (envelope_of(files[1], chan, lo, hi, &ef, &sf)) return hz_spectrum_free(&eh), 1;
-  char side[4200];
-  snprintf(side, sizeof side, "%s.yaml", files[1]);
   freq fr[64];
-  int n = sidecar_freqs(side, fr, 64);
+  int n = hz_sidecar_freqs(files[1], fr, 64, NULL, NULL);
   printf("channel %s, envelope band %g-%g Hz, resolution %.3g Hz\n", chan, lo, hi, ef.df);
   printf("%-28s %14s %14s %10s\n", "", "healthy", "faulty", "ratio");
   printf("%-28s %14.5g %14.5g %10.2f\n", "RMS", sh.rms, sf.rms, sh.rms > 0 ? sf.rms / sh.rms : 0);

@@ -17,7 +17,6 @@
 #include <string.h>
 #include <unistd.h>
 
-#include <yaml.h>
 
 #include "cli.h"
 #include "hertz_analysis.h"
@@ -25,58 +24,12 @@
 
 #define MAX_FILES 16
 
-typedef struct mark {
-  char label[48];
-  double hz;
-  int faulty; /* its element reports a defect or spall */
-} mark;
+typedef hz_sidecar_freq mark;
 
-/* characteristic frequencies (unit Hz) of a sidecar, and a parameter's value */
-static int read_sidecar(const char* data, mark* marks, int max, const char* param, double* pval) {
-  char side[4200];
-  snprintf(side, sizeof side, "%s.yaml", data);
-  FILE* f = fopen(side, "rb");
-  if (!f) return 0;
-  yaml_parser_t p;
-  yaml_document_t doc;
-  yaml_parser_initialize(&p);
-  yaml_parser_set_input_file(&p, f);
-  int n = 0;
-  if (yaml_parser_load(&p, &doc)) {
-    yaml_node_t* root = yaml_document_get_root_node(&doc);
-    if (param && pval) {
-      yaml_node_t* v = hz_yaml_get(&doc, hz_yaml_get(&doc, root, "parameters"), param);
-      *pval = v && v->type == YAML_SCALAR_NODE ? strtod((char*)v->data.scalar.value, NULL) : NAN;
-    }
-    yaml_node_t* el = hz_yaml_get(&doc, root, "elements");
-    if (el && el->type == YAML_MAPPING_NODE)
-      for (yaml_node_pair_t* e = el->data.mapping.pairs.start; e < el->data.mapping.pairs.top; e++) {
-        yaml_node_t* meta = hz_yaml_get(&doc, yaml_document_get_node(&doc, e->value), "metadata");
-        if (!meta || meta->type != YAML_MAPPING_NODE) continue;
-        const char* en = (char*)yaml_document_get_node(&doc, e->key)->data.scalar.value;
-        int faulty = 0;
-        const char* fk[2] = {"defects", "spalls"};
-        for (int q = 0; q < 2; q++) {
-          yaml_node_t* d = hz_yaml_get(&doc, meta, fk[q]);
-          faulty |= d && d->type == YAML_SCALAR_NODE && strcmp((char*)d->data.scalar.value, "none") != 0;
-        }
-        for (yaml_node_pair_t* kv = meta->data.mapping.pairs.start; kv < meta->data.mapping.pairs.top; kv++) {
-          yaml_node_t* val = yaml_document_get_node(&doc, kv->value);
-          yaml_node_t* unit = hz_yaml_get(&doc, val, "unit");
-          yaml_node_t* v = hz_yaml_get(&doc, val, "value");
-          if (!unit || !v || strcmp((char*)unit->data.scalar.value, "Hz") || n == max) continue;
-          snprintf(marks[n].label, sizeof marks[n].label, "%s.%s", en,
-                   (char*)yaml_document_get_node(&doc, kv->key)->data.scalar.value);
-          marks[n].hz = strtod((char*)v->data.scalar.value, NULL);
-          marks[n].faulty = faulty;
-          n++;
-        }
-      }
-    yaml_document_delete(&doc);
-  }
-  yaml_parser_delete(&p);
-  fclose(f);
-  return n;
+/* "element.KEY", as --at and the figure labels name a frequency */
+static const char* label_of(const mark* m, char* buf, size_t n) {
+  snprintf(buf, n, "%.63s.%.23s", m->elem, m->key);
+  return buf;
 }
 
 static const char* base(const char* p) {
@@ -131,9 +84,8 @@ static int run_gnuplot(const char* script) {
   return st == 0 ? 0 : -1;
 }
 
-static int wanted(const char* label, const char* keys) {
-  const char* k = strrchr(label, '.');
-  k = k ? k + 1 : label;
+static int wanted(const mark* m, const char* keys) {
+  const char* k = m->key;
   char list[256];
   snprintf(list, sizeof list, "%s", keys);
   for (char* tok = strtok(list, ","); tok; tok = strtok(NULL, ","))
@@ -195,10 +147,11 @@ int hz_cmd_plot(int argc, char** argv) {
       long n;
       if ((rc = load_channel(files[k], chan, &t, &x, &n))) break;
       mark mk[64];
-      int nm = read_sidecar(files[k], mk, 64, trend, &pv);
+      int nm = hz_sidecar_freqs(files[k], mk, 64, trend, &pv);
       double f0 = 0;
+      char lb[96];
       for (int j = 0; j < nm; j++)
-        if (strcmp(mk[j].label, at) == 0) f0 = mk[j].hz;
+        if (strcmp(label_of(&mk[j], lb, sizeof lb), at) == 0) f0 = mk[j].hz;
       if (f0 <= 0) {
         fprintf(stderr, "hertz: error: %s: no frequency '%s' in its sidecar\n", files[k], at);
         rc = 1;
@@ -222,7 +175,7 @@ int hz_cmd_plot(int argc, char** argv) {
   } else {
     fprintf(gp, "set multiplot layout 3,1 title '%s'\n", chan);
     mark mk[64];
-    int nm = read_sidecar(files[0], mk, 64, NULL, NULL);
+    int nm = hz_sidecar_freqs(files[0], mk, 64, NULL, NULL);
     char plots[3][4096] = {"", "", ""};
     for (int k = 0; k < nf && !rc; k++) {
       double *t, *x;
@@ -256,7 +209,7 @@ int hz_cmd_plot(int argc, char** argv) {
       double emax = fmax_hz > 0 ? fmax_hz : 0;
       if (emax <= 0)
         for (int j = 0; j < nm; j++)
-          if (wanted(mk[j].label, keys) && strstr(mk[j].label, "GMF") == NULL) emax = fmax(emax, 3.2 * mk[j].hz);
+          if (wanted(&mk[j], keys) && strcmp(mk[j].key, "GMF") != 0) emax = fmax(emax, 3.2 * mk[j].hz);
       if (emax <= 0) emax = 500;
       fprintf(gp, "set xlabel 't (s)'\nset ylabel '%s'\nplot %s\n", chan, plots[0]);
       fprintf(gp, "set xlabel 'frequency (Hz)'\nset ylabel 'amplitude'\nset logscale y\nset format y '10^{%%L}'\nset termoption enhanced\nplot %s\nunset logscale y\nset format y '%%g'\nset termoption noenhanced\n", plots[1]);
@@ -266,16 +219,17 @@ int hz_cmd_plot(int argc, char** argv) {
       for (int j = 0; j < nm; j++) any_faulty |= mk[j].faulty;
       int lab = 1;
       for (int j = 0; j < nm; j++) {
-        if (!wanted(mk[j].label, keys) || mk[j].hz <= 0 || mk[j].hz > emax) continue;
-        if (any_faulty && !mk[j].faulty && !strstr(mk[j].label, "GMF")) continue;
+        if (!wanted(&mk[j], keys) || mk[j].hz <= 0 || mk[j].hz > emax) continue;
+        if (any_faulty && !mk[j].faulty && strcmp(mk[j].key, "GMF") != 0) continue;
         int dup = 0;
         for (int q = 0; q < j; q++)
-          dup |= fabs(mk[q].hz - mk[j].hz) < 1e-6 * mk[j].hz && wanted(mk[q].label, keys) &&
+          dup |= fabs(mk[q].hz - mk[j].hz) < 1e-6 * mk[j].hz && wanted(&mk[q], keys) &&
                  (!any_faulty || mk[q].faulty);
         if (dup) continue;
         fprintf(gp, "set arrow %d from %.6g, graph 0 to %.6g, graph 1 nohead dt 2 lc rgb '#aa3333'\n", lab, mk[j].hz, mk[j].hz);
+        char lb[96];
         fprintf(gp, "set label %d '%s %.1f' at %.6g, graph %.2f rotate by 90 offset 0.6,0 font ',8' tc rgb '#aa3333'\n",
-                lab, mk[j].label, mk[j].hz, mk[j].hz, 0.55 + 0.1 * (lab % 4));
+                lab, label_of(&mk[j], lb, sizeof lb), mk[j].hz, mk[j].hz, 0.55 + 0.1 * (lab % 4));
         lab++;
       }
       fprintf(gp, "set xrange [0:%g]\nset xlabel 'frequency (Hz), envelope of %g-%g Hz'\nset ylabel 'envelope amplitude'\nplot %s\n",

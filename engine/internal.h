@@ -163,6 +163,19 @@ int hz_run_cvode(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler*
                  hz_error* err);
 int hz_run_ida(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler* s, hz_error* err);
 int hz_run_erk(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler* s, hz_error* err);
+/* What hz_integrate needs of an integrator. */
+typedef struct hz_stepper {
+  const char* name;                               /* "CVODE", "IDA", ... for messages */
+  void* self;
+  int (*advance)(void* self, double tout, double* t); /* to tout; < 0 on failure */
+  const double* (*state)(void* self);             /* the current state (nstate) */
+  void (*stats)(void* self, hz_stats* st);
+  /* after a failure: the current time, estimated local errors and error weights (nstate) */
+  void (*failure)(void* self, double* t, const double** ele, const double** w);
+} hz_stepper;
+int hz_integrate(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler* s,
+                 const hz_stepper* st, hz_error* err);
+
 /* Shared: record one sample at (t, y); returns 0 or non-zero to stop. */
 int hz_sampler_take(hz_sampler* s, double t, const double* y);
 long hz_sample_count(const hz_options* o);

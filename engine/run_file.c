@@ -4,6 +4,7 @@
  */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -136,4 +137,54 @@ int hz_run_file_read(const char* path, hz_run_file* rf, hz_error* err) {
   fclose(f);
   if (rc) hz_run_file_free(rf);
   return rc;
+}
+
+int hz_sidecar_freqs(const char* data_path, hz_sidecar_freq* out, int max, const char* param,
+                     double* pval) {
+  char side[4200];
+  snprintf(side, sizeof side, "%s.yaml", data_path);
+  if (pval) *pval = NAN;
+  FILE* f = fopen(side, "rb");
+  if (!f) return 0;
+  yaml_parser_t p;
+  yaml_document_t doc;
+  yaml_parser_initialize(&p);
+  yaml_parser_set_input_file(&p, f);
+  int n = 0;
+  if (yaml_parser_load(&p, &doc)) {
+    yaml_node_t* root = yaml_document_get_root_node(&doc);
+    if (param && pval) {
+      yaml_node_t* v = hz_yaml_get(&doc, hz_yaml_get(&doc, root, "parameters"), param);
+      if (v && v->type == YAML_SCALAR_NODE) *pval = strtod((char*)v->data.scalar.value, NULL);
+    }
+    yaml_node_t* el = hz_yaml_get(&doc, root, "elements");
+    if (el && el->type == YAML_MAPPING_NODE)
+      for (yaml_node_pair_t* e = el->data.mapping.pairs.start; e < el->data.mapping.pairs.top; e++) {
+        yaml_node_t* meta = hz_yaml_get(&doc, yaml_document_get_node(&doc, e->value), "metadata");
+        if (!meta || meta->type != YAML_MAPPING_NODE) continue;
+        const char* en = (char*)yaml_document_get_node(&doc, e->key)->data.scalar.value;
+        int faulty = 0;
+        const char* fk[2] = {"defects", "spalls"};
+        for (int q = 0; q < 2; q++) {
+          yaml_node_t* d = hz_yaml_get(&doc, meta, fk[q]);
+          faulty |= d && d->type == YAML_SCALAR_NODE && strcmp((char*)d->data.scalar.value, "none") != 0;
+        }
+        for (yaml_node_pair_t* kv = meta->data.mapping.pairs.start; kv < meta->data.mapping.pairs.top; kv++) {
+          yaml_node_t* val = yaml_document_get_node(&doc, kv->value);
+          yaml_node_t* unit = hz_yaml_get(&doc, val, "unit");
+          yaml_node_t* v = hz_yaml_get(&doc, val, "value");
+          if (!unit || !v || strcmp((char*)unit->data.scalar.value, "Hz") != 0 || n == max) continue;
+          snprintf(out[n].elem, sizeof out[n].elem, "%s", en);
+          snprintf(out[n].key, sizeof out[n].key, "%s",
+                   (char*)yaml_document_get_node(&doc, kv->key)->data.scalar.value);
+          out[n].hz = strtod((char*)v->data.scalar.value, NULL);
+          out[n].faulty = faulty;
+          n++;
+        }
+      }
+    yaml_document_delete(&doc);
+  }
+  yaml_parser_delete(&p);
+  fclose(f);
+  return n;
 }

@@ -20,6 +20,17 @@ int hz_run_file_read(const char* path, hz_run_file* rf, hz_error* err);
 int hz_run_file_column(const hz_run_file* rf, const char* name); /* -1 if absent */
 void hz_run_file_free(hz_run_file* rf);
 
+/* The characteristic frequencies (metadata with unit Hz) in the sidecar of a data file, with
+ * whether their element reports a defect or spall; and, if `param` is given, that parameter's
+ * value (NaN if absent).  Returns the count (0 without a sidecar). */
+typedef struct hz_sidecar_freq {
+  char elem[64], key[24];
+  double hz;
+  int faulty;
+} hz_sidecar_freq;
+int hz_sidecar_freqs(const char* data_path, hz_sidecar_freq* out, int max, const char* param,
+                     double* pval);
+
 /* The value node of `key` in mapping node `map`, or NULL. */
 yaml_node_t* hz_yaml_get(yaml_document_t* doc, yaml_node_t* map, const char* key);
 

@@ -139,6 +139,40 @@ int hz_run(const hz_model* m, hz_data* d, const hz_options* o, hz_sample_fn fn, 
   return rc;
 }
 
+/* The output loop every integrator shares: settle in output-interval chunks (so --max-steps means
+ * the same recorded or not), then one sample per 1/fs through the integrator's interpolation. */
+int hz_integrate(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler* s,
+                 const hz_stepper* st, hz_error* err) {
+  long ns = hz_sample_count(o), nsettle = (long)ceil(o->settle * o->fs - 1e-9);
+  double t = 0.0, last_wall = 0.0;
+  int rc = 0;
+  for (long k = -nsettle; k < ns; k++) {
+    double tk = k < 0 ? o->settle + (double)k / o->fs : hz_sample_time(o, k);
+    if (tk < 0) tk = 0;
+    if (tk > t) {
+      int flag = st->advance(st->self, tk, &t);
+      if (flag < 0) {
+        const double *ele = NULL, *w = NULL;
+        st->stats(st->self, &d->stats);
+        st->failure(st->self, &t, &ele, &w);
+        hz_explain_failure(m, d, st->name, flag, t, ele, w, err);
+        rc = HZ_ERR_SOLVER;
+        break;
+      }
+    }
+    if (k >= 0 && hz_sampler_take(s, tk, st->state(st->self))) {
+      rc = d->fail.set ? (hz_explain_failure(m, d, st->name, 0, tk, NULL, NULL, err), HZ_ERR_SOLVER)
+                       : hzu_error(err, HZ_ERR_IO, "the sample callback stopped the run");
+      break;
+    }
+    hz_progress(o, tk, &last_wall);
+  }
+  hz_progress_end(o);
+  if (!rc) st->stats(st->self, &d->stats);
+  memcpy(d->y, st->state(st->self), (size_t)m->nstate * sizeof(double));
+  return rc;
+}
+
 /* Number of samples and the time of sample k: t = settle + k / fs. */
 long hz_sample_count(const hz_options* o) { return (long)floor(o->t_end * o->fs + 0.5); }
 double hz_sample_time(const hz_options* o, long k) { return o->settle + (double)k / o->fs; }

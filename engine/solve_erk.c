@@ -13,23 +13,14 @@
 #include <nvector/nvector_serial.h>
 
 #include "internal.h"
+#include "solve_sundials.h"
 #include "sundials_compat.h"
 
-typedef struct erk_user {
-  const hz_model* m;
-  hz_data* d;
-  const hz_options* o;
-} erk_user;
+typedef hz_sun_user erk_user;
 
 static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* ud) {
   erk_user* u = ud;
   return hz_rhs(u->m, u->d, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)) ? -1 : 0;
-}
-
-static int ewt(N_Vector y, N_Vector w, void* ud) {
-  erk_user* u = ud;
-  hz_error_weights(u->m, u->o, N_VGetArrayPointer(y), N_VGetArrayPointer(w));
-  return 0;
 }
 
 static void collect_stats(void* mem, hz_stats* st) {
@@ -41,12 +32,32 @@ static void collect_stats(void* mem, hz_stats* st) {
   ERKStepGetLastStep(mem, &h), st->last_step = h;
 }
 
+typedef struct erk_step {
+  void* mem;
+  N_Vector y, ele, w;
+} erk_step;
+
+static int advance(void* self, double tout, double* t) {
+  erk_step* c = self;
+  return ERKStepEvolve(c->mem, tout, c->y, t, ARK_NORMAL);
+}
+static const double* state(void* self) { return N_VGetArrayPointer(((erk_step*)self)->y); }
+static void stats(void* self, hz_stats* st) { collect_stats(((erk_step*)self)->mem, st); }
+static void failure(void* self, double* t, const double** ele, const double** w) {
+  erk_step* c = self;
+  ERKStepGetEstLocalErrors(c->mem, c->ele);
+  ERKStepGetErrWeights(c->mem, c->w);
+  ERKStepGetCurrentTime(c->mem, t);
+  *ele = N_VGetArrayPointer(c->ele);
+  *w = N_VGetArrayPointer(c->w);
+}
+
 int hz_run_erk(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler* s, hz_error* err) {
   if (m->ncon) return hzu_error(err, HZ_ERR_INPUT, "the explicit solver takes no algebraic constraints: use --solver ida");
   SUNContext ctx = NULL;
   N_Vector y = NULL, ele = NULL, w = NULL;
   void* mem = NULL;
-  erk_user u = {m, d, o};
+  erk_user u = {m, d, o, NULL};
   int rc = 0, n = m->nstate;
   if (HZ_SUNCONTEXT_CREATE(&ctx)) return hzu_error(err, HZ_ERR_MEMORY, "SUNContext_Create failed");
   y = N_VNew_Serial(n, ctx);
@@ -58,7 +69,7 @@ int hz_run_erk(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler* s
   }
   memcpy(N_VGetArrayPointer(y), d->y, (size_t)n * sizeof(double));
   mem = ERKStepCreate(rhs, 0.0, y, ctx);
-  if (!mem || ERKStepSetUserData(mem, &u) || ERKStepWFtolerances(mem, ewt) ||
+  if (!mem || ERKStepSetUserData(mem, &u) || ERKStepWFtolerances(mem, hz_sun_ewt) ||
       ERKStepSetTableNum(mem, ARKODE_VERNER_8_5_6) || ERKStepSetMaxNumSteps(mem, o->max_steps) ||
       ERKStepSetStopTime(mem, o->settle + o->t_end)) {
     rc = hzu_error(err, HZ_ERR_SOLVER, "ARKODE (ERK) set-up failed");
@@ -69,33 +80,9 @@ int hz_run_erk(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler* s
 #else
   SUNContext_ClearErrHandlers(ctx);
 #endif
-  long ns = hz_sample_count(o), nsettle = (long)ceil(o->settle * o->fs - 1e-9);
-  double t = 0.0, last_wall = 0.0;
-  for (long k = -nsettle; k < ns; k++) {
-    double tk = k < 0 ? o->settle + (double)k / o->fs : hz_sample_time(o, k);
-    if (tk < 0) tk = 0;
-    if (tk > t) {
-      int flag = ERKStepEvolve(mem, tk, y, &t, ARK_NORMAL);
-      if (flag < 0) {
-        collect_stats(mem, &d->stats);
-        ERKStepGetEstLocalErrors(mem, ele);
-        ERKStepGetErrWeights(mem, w);
-        ERKStepGetCurrentTime(mem, &t);
-        hz_explain_failure(m, d, "ARKODE (ERK)", flag, t, N_VGetArrayPointer(ele), N_VGetArrayPointer(w), err);
-        rc = HZ_ERR_SOLVER;
-        break;
-      }
-    }
-    if (k >= 0 && hz_sampler_take(s, tk, N_VGetArrayPointer(y))) {
-      rc = d->fail.set ? (hz_explain_failure(m, d, "ARKODE (ERK)", 0, tk, NULL, NULL, err), HZ_ERR_SOLVER)
-                       : hzu_error(err, HZ_ERR_IO, "the sample callback stopped the run");
-      break;
-    }
-    hz_progress(o, tk, &last_wall);
-  }
-  hz_progress_end(o);
-  if (!rc) collect_stats(mem, &d->stats);
-  memcpy(d->y, N_VGetArrayPointer(y), (size_t)n * sizeof(double));
+  erk_step stp = {mem, y, ele, w};
+  hz_stepper st = {"ARKODE (ERK)", &stp, advance, state, stats, failure};
+  rc = hz_integrate(m, d, o, s, &st, err);
 done:
   if (mem) ERKStepFree(&mem);
   if (y) N_VDestroy(y);

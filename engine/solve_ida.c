@@ -14,20 +14,13 @@
 
 #include <ida/ida.h>
 #include <nvector/nvector_serial.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunlinsol/sunlinsol_klu.h>
-#include <sunmatrix/sunmatrix_dense.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include "internal.h"
+#include "solve_sundials.h"
 #include "sundials_compat.h"
 
-typedef struct ida_user {
-  const hz_model* m;
-  hz_data* d;
-  const hz_options* o;
-  double* vals; /* (nnz) */
-} ida_user;
+typedef hz_sun_user ida_user;
 
 static int res(sunrealtype t, N_Vector y, N_Vector yp, N_Vector r, void* ud) {
   ida_user* u = ud;
@@ -42,10 +35,7 @@ static int jac_sparse(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_
   (void)yp, (void)r, (void)t1, (void)t2, (void)t3;
   ida_user* u = ud;
   const hz_model* m = u->m;
-  sunindextype* cp = SUNSparseMatrix_IndexPointers(J);
-  sunindextype* rv = SUNSparseMatrix_IndexValues(J);
-  for (int c = 0; c <= m->nstate; c++) cp[c] = m->colptr[c];
-  for (int s = 0; s < m->nnz; s++) rv[s] = m->rowval[s];
+  hz_sun_pattern(m, J);
   return hz_residual_jacobian(m, u->d, t, N_VGetArrayPointer(y), cj, SUNSparseMatrix_Data(J));
 }
 
@@ -55,17 +45,7 @@ static int jac_dense(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_V
   ida_user* u = ud;
   const hz_model* m = u->m;
   if (hz_residual_jacobian(m, u->d, t, N_VGetArrayPointer(y), cj, u->vals)) return -1;
-  SUNMatZero(J);
-  for (int c = 0; c < m->nstate; c++) {
-    sunrealtype* col = SUNDenseMatrix_Column(J, c);
-    for (int s = m->colptr[c]; s < m->colptr[c + 1]; s++) col[m->rowval[s]] = u->vals[s];
-  }
-  return 0;
-}
-
-static int ewt(N_Vector y, N_Vector w, void* ud) {
-  ida_user* u = ud;
-  hz_error_weights(u->m, u->o, N_VGetArrayPointer(y), N_VGetArrayPointer(w));
+  hz_sun_dense(m, u->vals, J);
   return 0;
 }
 
@@ -81,6 +61,26 @@ static void collect_stats(void* mem, hz_stats* st) {
   st->lin_solves = v;
   IDAGetNumNonlinSolvConvFails(mem, &v), st->nonlin_conv_fails = v;
   IDAGetLastStep(mem, &h), st->last_step = h;
+}
+
+typedef struct ida_step {
+  void* mem;
+  N_Vector y, ele, w, yp;
+} ida_step;
+
+static int advance(void* self, double tout, double* t) {
+  ida_step* c = self;
+  return IDASolve(c->mem, tout, t, c->y, c->yp, IDA_NORMAL);
+}
+static const double* state(void* self) { return N_VGetArrayPointer(((ida_step*)self)->y); }
+static void stats(void* self, hz_stats* st) { collect_stats(((ida_step*)self)->mem, st); }
+static void failure(void* self, double* t, const double** ele, const double** w) {
+  ida_step* c = self;
+  IDAGetEstLocalErrors(c->mem, c->ele);
+  IDAGetErrWeights(c->mem, c->w);
+  IDAGetCurrentTime(c->mem, t);
+  *ele = N_VGetArrayPointer(c->ele);
+  *w = N_VGetArrayPointer(c->w);
 }
 
 int hz_run_ida(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler* s, hz_error* err) {
@@ -118,57 +118,23 @@ int hz_run_ida(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler* s
 
   mem = IDACreate(ctx);
   if (!mem || IDAInit(mem, res, 0.0, y, yp) || IDASetUserData(mem, &u) ||
-      IDAWFtolerances(mem, ewt) || IDASetMaxNumSteps(mem, o->max_steps) || IDASetId(mem, id) ||
+      IDAWFtolerances(mem, hz_sun_ewt) || IDASetMaxNumSteps(mem, o->max_steps) || IDASetId(mem, id) ||
       IDASetStopTime(mem, o->settle + o->t_end) ||
       (m->ncon && IDASetSuppressAlg(mem, SUNTRUE))) {
     rc = hzu_error(err, HZ_ERR_SOLVER, "IDA set-up failed");
     goto done;
   }
   HZ_SILENCE_IDA(mem, ctx);
-  if (o->linsol == HZ_KLU) {
-    A = SUNSparseMatrix(n, n, m->nnz, CSC_MAT, ctx);
-    LS = A ? SUNLinSol_KLU(y, A, ctx) : NULL;
-  } else {
-    A = SUNDenseMatrix(n, n, ctx);
-    LS = A ? SUNLinSol_Dense(y, A, ctx) : NULL;
-  }
-  if (!LS || IDASetLinearSolver(mem, LS, A)) {
+  if (hz_sun_linsol(m, o, y, ctx, &A, &LS) || IDASetLinearSolver(mem, LS, A)) {
     rc = hzu_error(err, HZ_ERR_SOLVER, "IDA linear solver set-up failed");
     goto done;
   }
   if (o->linsol == HZ_KLU) IDASetJacFn(mem, jac_sparse);
   else if (!o->fd_jacobian) IDASetJacFn(mem, jac_dense);
 
-  /* settling is integrated in output-interval chunks too, so that --max-steps means the same
-   * (steps between two output times) whether or not the interval is recorded */
-  long ns = hz_sample_count(o), nsettle = (long)ceil(o->settle * o->fs - 1e-9);
-  double t = 0.0, last_wall = 0.0;
-  for (long k = -nsettle; k < ns; k++) {
-    double tk = k < 0 ? o->settle + (double)k / o->fs : hz_sample_time(o, k);
-    if (tk < 0) tk = 0;
-    if (tk > t) {
-      int flag = IDASolve(mem, tk, &t, y, yp, IDA_NORMAL);
-      if (flag < 0) {
-        collect_stats(mem, &d->stats);
-        IDAGetEstLocalErrors(mem, ele);
-        IDAGetErrWeights(mem, w);
-        IDAGetCurrentTime(mem, &t);
-        hz_explain_failure(m, d, "IDA", flag, t, N_VGetArrayPointer(ele), N_VGetArrayPointer(w),
-                           err);
-        rc = HZ_ERR_SOLVER;
-        break;
-      }
-    }
-    if (k >= 0 && hz_sampler_take(s, tk, Y)) {
-      rc = d->fail.set ? (hz_explain_failure(m, d, "IDA", 0, tk, NULL, NULL, err), HZ_ERR_SOLVER)
-                       : hzu_error(err, HZ_ERR_IO, "the sample callback stopped the run");
-      break;
-    }
-    hz_progress(o, tk, &last_wall);
-  }
-  hz_progress_end(o);
-  if (!rc) collect_stats(mem, &d->stats);
-  memcpy(d->y, Y, (size_t)n * sizeof(double));
+  ida_step stp = {mem, y, ele, w, yp};
+  hz_stepper st = {"IDA", &stp, advance, state, stats, failure};
+  rc = hz_integrate(m, d, o, s, &st, err);
 done:
   if (mem) IDAFree(&mem);
   if (LS) SUNLinSolFree(LS);

@@ -1,0 +1,32 @@
+/*
+ * solve_sundials.h — what the SUNDIALS drivers (CVODE, IDA, ARKODE) share: the user data every
+ * callback receives, the error-weight callback, and moving the cached CSC pattern into SUNDIALS
+ * matrices.
+ */
+#ifndef HZ_SOLVE_SUNDIALS_H
+#define HZ_SOLVE_SUNDIALS_H
+
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_linearsolver.h>
+#include <sundials/sundials_matrix.h>
+
+#include "internal.h"
+
+typedef struct hz_sun_user {
+  const hz_model* m;
+  hz_data* d;
+  const hz_options* o;
+  double* vals; /* (nnz) scratch for the dense path */
+} hz_sun_user;
+
+/* The error weights of hz_error_weights, as a CVEwtFn / IDAEwtFn / ARKEwtFn. */
+int hz_sun_ewt(N_Vector y, N_Vector w, void* user);
+/* A sparse Jacobian's index arrays from the cached pattern (SUNDIALS zeroes them each time). */
+void hz_sun_pattern(const hz_model* m, SUNMatrix J);
+/* The pattern's values scattered into a dense matrix. */
+void hz_sun_dense(const hz_model* m, const double* vals, SUNMatrix J);
+/* KLU on the cached pattern, or dense LU; 0 or non-zero. */
+int hz_sun_linsol(const hz_model* m, const hz_options* o, N_Vector y, SUNContext ctx,
+                  SUNMatrix* A, SUNLinearSolver* LS);
+
+#endif
