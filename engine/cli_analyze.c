@@ -70,24 +70,15 @@ int hz_cmd_analyze(int argc, char** argv) {
   }
   if (!file || !chan) return hz_cli_usage_error("analyze", "needs FILE and --channel%s", "");
   hz_error err = {0};
-  hz_run_file rf;
-  if (hz_run_file_read(file, &rf, &err)) return hz_cli_fail(&err);
-  int c = hz_run_file_column(&rf, chan);
-  if (c < 0) {
-    fprintf(stderr, "hertz: error: %s has no channel '%s'\n", file, chan);
-    hz_run_file_free(&rf);
-    return 1;
-  }
-  double* x = malloc((size_t)rf.nrow * sizeof *x);
-  for (long i = 0; i < rf.nrow; i++) x[i] = rf.v[i * rf.ncol + c];
-  double fs = rf.nrow > 1 ? 1.0 / (rf.v[rf.ncol] - rf.v[0]) : 1.0;
+  double *x, fs;
+  long nrow;
+  if (hz_run_file_channel(file, chan, &x, &nrow, NULL, &fs, &err)) return hz_cli_fail(&err);
   hz_signal_stats st;
-  hz_signal_statistics(x, rf.nrow, &st);
+  hz_signal_statistics(x, nrow, &st);
   hz_spectrum sp, env;
-  if (hz_amplitude_spectrum(x, rf.nrow, fs, &sp) || hz_envelope_spectrum(x, rf.nrow, fs, lo, hi, &env)) {
+  if (hz_amplitude_spectrum(x, nrow, fs, &sp) || hz_envelope_spectrum(x, nrow, fs, lo, hi, &env)) {
     fprintf(stderr, "hertz: error: %s: too few samples to analyse\n", file);
     free(x);
-    hz_run_file_free(&rf);
     return 1;
   }
   double med = hz_spectrum_median(&env, 0);
@@ -98,10 +89,10 @@ int hz_cmd_analyze(int argc, char** argv) {
 
   if (json) printf("{\"file\": \"%s\", \"channel\": \"%s\", \"samples\": %ld, \"fs\": %.10g, \"df\": %.10g,\n"
                    " \"band\": [%g, %g],\n \"stats\": {\"rms\": %.10g, \"peak\": %.10g, \"crest\": %.10g, \"kurtosis\": %.10g, \"mean\": %.10g},\n",
-                   file, chan, rf.nrow, fs, sp.df, lo, hi, st.rms, st.peak, st.crest, st.kurtosis, st.mean);
+                   file, chan, nrow, fs, sp.df, lo, hi, st.rms, st.peak, st.crest, st.kurtosis, st.mean);
   else printf("%s: channel %s, %ld samples at %g Hz (resolution %.4g Hz), envelope band %g-%g Hz\n"
               "  rms %.6g  peak %.6g  crest %.4g  kurtosis %.4g  (mean %.6g)\n",
-              file, chan, rf.nrow, fs, sp.df, lo, hi, st.rms, st.peak, st.crest, st.kurtosis, st.mean);
+              file, chan, nrow, fs, sp.df, lo, hi, st.rms, st.peak, st.crest, st.kurtosis, st.mean);
   if (json) printf(" \"envelope_median\": %.10g,\n \"spectrum_lines\": [", med);
   else printf("  strongest spectrum lines (Hz: amplitude):");
   for (int i = 0; i < nls; i++) printf(json ? "%s[%.6g, %.6g]" : "%s %.2f: %.4g", i ? (json ? ", " : ",") : "", ls[i].f, ls[i].a);
@@ -149,7 +140,6 @@ int hz_cmd_analyze(int argc, char** argv) {
   free(x);
   hz_spectrum_free(&sp);
   hz_spectrum_free(&env);
-  hz_run_file_free(&rf);
   return 0;
 }
 
@@ -158,21 +148,13 @@ int hz_cmd_analyze(int argc, char** argv) {
 static int envelope_of(const char* file, const char* chan, double lo, double hi, hz_spectrum* env,
                        hz_signal_stats* st) {
   hz_error err = {0};
-  hz_run_file rf;
-  if (hz_run_file_read(file, &rf, &err)) return hz_cli_fail(&err);
-  int c = hz_run_file_column(&rf, chan);
-  if (c < 0 || rf.nrow < 8) {
-    fprintf(stderr, "hertz: error: %s has no channel '%s' (or too few samples)\n", file, chan);
-    hz_run_file_free(&rf);
-    return 1;
-  }
-  double* x = malloc((size_t)rf.nrow * sizeof *x);
-  for (long i = 0; i < rf.nrow; i++) x[i] = rf.v[i * rf.ncol + c];
-  double fs = 1.0 / (rf.v[rf.ncol] - rf.v[0]);
-  hz_signal_statistics(x, rf.nrow, st);
-  int rc = hz_envelope_spectrum(x, rf.nrow, fs, lo, hi, env);
+  double *x, fs;
+  long n;
+  if (hz_run_file_channel(file, chan, &x, &n, NULL, &fs, &err)) return hz_cli_fail(&err);
+  hz_signal_statistics(x, n, st);
+  int rc = hz_envelope_spectrum(x, n, fs, lo, hi, env);
   free(x);
-  hz_run_file_free(&rf);
+  if (rc) fprintf(stderr, "hertz: error: %s: too few samples to analyse\n", file);
   return rc ? 1 : 0;
 }
 

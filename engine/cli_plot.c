@@ -37,24 +37,13 @@ static const char* base(const char* p) {
   return s ? s + 1 : p;
 }
 
+/* a channel and its time axis (t0 + k / fs) */
 static int load_channel(const char* file, const char* chan, double** t, double** x, long* n) {
   hz_error err = {0};
-  hz_run_file rf;
-  if (hz_run_file_read(file, &rf, &err)) return hz_cli_fail(&err);
-  int c = hz_run_file_column(&rf, chan);
-  if (c < 0) {
-    fprintf(stderr, "hertz: error: %s has no channel '%s'\n", file, chan);
-    hz_run_file_free(&rf);
-    return 1;
-  }
-  *n = rf.nrow;
-  *t = malloc((size_t)rf.nrow * sizeof **t);
-  *x = malloc((size_t)rf.nrow * sizeof **x);
-  for (long i = 0; i < rf.nrow; i++) {
-    (*t)[i] = rf.v[i * rf.ncol];
-    (*x)[i] = rf.v[i * rf.ncol + c];
-  }
-  hz_run_file_free(&rf);
+  double fs, t0;
+  if (hz_run_file_channel(file, chan, x, n, &t0, &fs, &err)) return hz_cli_fail(&err);
+  *t = malloc((size_t)*n * sizeof **t);
+  for (long i = 0; i < *n; i++) (*t)[i] = t0 + (double)i / fs;
   return 0;
 }
 

@@ -127,6 +127,29 @@ static int read_npy(FILE* f, const char* path, hz_run_file* rf, hz_error* err) {
   return npy_columns(path, rf) ? hzu_error(err, HZ_ERR_MEMORY, "out of memory") : 0;
 }
 
+int hz_run_file_channel(const char* path, const char* chan, double** x, long* n, double* t0,
+                        double* fs, hz_error* err) {
+  hz_run_file rf;
+  *x = NULL;
+  if (hz_run_file_read(path, &rf, err)) return HZ_ERR_IO;
+  int c = hz_run_file_column(&rf, chan);
+  int rc = 0;
+  if (c < 0) rc = hzu_error(err, HZ_ERR_INPUT, "%s has no channel '%s'", path, chan);
+  else if (rf.nrow < 2) rc = hzu_error(err, HZ_ERR_INPUT, "%s: too few samples", path);
+  if (!rc) {
+    *x = malloc((size_t)rf.nrow * sizeof **x);
+    if (!*x) rc = hzu_error(err, HZ_ERR_MEMORY, "out of memory");
+  }
+  if (!rc) {
+    for (long i = 0; i < rf.nrow; i++) (*x)[i] = rf.v[i * rf.ncol + c];
+    *n = rf.nrow;
+    *fs = 1.0 / (rf.v[rf.ncol] - rf.v[0]);
+    if (t0) *t0 = rf.v[0];
+  }
+  hz_run_file_free(&rf);
+  return rc;
+}
+
 int hz_run_file_read(const char* path, hz_run_file* rf, hz_error* err) {
   memset(rf, 0, sizeof *rf);
   FILE* f = fopen(path, "rb");

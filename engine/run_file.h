@@ -19,6 +19,11 @@ typedef struct hz_run_file {
 int hz_run_file_read(const char* path, hz_run_file* rf, hz_error* err);
 int hz_run_file_column(const hz_run_file* rf, const char* name); /* -1 if absent */
 void hz_run_file_free(hz_run_file* rf);
+/* One channel of a data file: its samples (malloc'ed, *n of them), the first time and the sample
+ * rate from the `t` column (t0 may be NULL); 0, or non-zero with err filled (no such file or
+ * channel, fewer than 2 samples). */
+int hz_run_file_channel(const char* path, const char* chan, double** x, long* n, double* t0,
+                        double* fs, hz_error* err);
 
 /* The characteristic frequencies (metadata with unit Hz) in the sidecar of a data file, with
  * whether their element reports a defect or spall; and, if `param` is given, that parameter's
