@@ -86,6 +86,8 @@ void hz_cli_unload(hz_cli_model* cm) {
   hz_model_free(cm->model);
   cm->data = NULL;
   cm->model = NULL;
+  for (int i = 0; i < cm->nowned; i++) free(cm->owned[i]);
+  cm->nowned = 0;
 }
 
 /* ---- hertz run ---------------------------------------------------------------------------- */
@@ -188,11 +190,15 @@ static int from_sidecar(const char* path, hz_cli_model* cm, hz_options* o) {
     fprintf(stderr, "hertz run: --from %s: not a hertz sidecar (no model.file, parameters, solver)\n", path);
     rc = 1;
   } else {
-    cm->path = strdup((char*)file->data.scalar.value);
+    cm->path = cm->owned[cm->nowned++] = strdup((char*)file->data.scalar.value);
     for (yaml_node_pair_t* kv = params->data.mapping.pairs.start; kv < params->data.mapping.pairs.top; kv++) {
       char* k = (char*)yaml_document_get_node(&doc, kv->key)->data.scalar.value;
       char* v = (char*)yaml_document_get_node(&doc, kv->value)->data.scalar.value;
-      char* arg = malloc(strlen(k) + strlen(v) + 2);
+      if (cm->nowned >= HZ_CLI_MAX_SETS) {
+        rc = hz_cli_usage_error("run", "--from: too many parameters in %s", path);
+        break;
+      }
+      char* arg = cm->owned[cm->nowned++] = malloc(strlen(k) + strlen(v) + 2);
       sprintf(arg, "%s=%s", k, v);
       if (hz_cli_add_set(cm, "run", arg)) rc = 1;
     }
@@ -242,7 +248,7 @@ static int cmd_run(int argc, char** argv) {
   for (int i = 2; i < argc; i++) /* --from first: later flags override what it recorded */
     if (strcmp(argv[i], "--from") == 0) {
       if (i + 1 >= argc) return hz_cli_usage_error("run", "--from needs a sidecar file%s", "");
-      if (from_sidecar(argv[i + 1], &cm, &cli)) return 1;
+      if (from_sidecar(argv[i + 1], &cm, &cli)) return hz_cli_unload(&cm), 1;
       argv[i] = argv[i + 1] = (char*)"";
     }
   for (int i = 2; i < argc; i++) {

@@ -15,6 +15,8 @@ typedef struct hz_cli_model {
   int nset;
   hz_model* model;
   hz_data* data;
+  char* owned[HZ_CLI_MAX_SETS + 1]; /* strings read from a sidecar (--from), freed on unload */
+  int nowned;
 } hz_cli_model;
 
 int hz_cli_fail(const hz_error* err);

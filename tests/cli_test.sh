@@ -116,8 +116,9 @@ missing=0
 for n in $names; do grep -q "^  $n: " "$work/g1.npy.yaml" || missing=$((missing + 1)); done
 if [ -n "$names" ] && [ "$missing" -eq 0 ]; then ok "gearbox sidecar records all $(echo $names | wc -w) parameters"
 else bad "gearbox sidecar lacks $missing of the declared parameters"; fi
-(cd "$work" && "$HERTZ" run --from g1.npy.yaml --out g2.npy -q 2>/dev/null)
-if cmp -s "$work/g1.npy" "$work/g2.npy"; then ok "rerun from the sidecar is bit-identical"; else bad "rerun from the sidecar differs"; fi
+(cd "$work" && "$HERTZ" run --from g1.npy.yaml --out g2.npy -q 2>"$work/err")
+rc=$?
+if [ $rc -eq 0 ] && cmp -s "$work/g1.npy" "$work/g2.npy"; then ok "rerun from the sidecar is bit-identical"; else bad "rerun from the sidecar: rc $rc, $(tail -3 "$work/err")"; fi
 # the interface names scripts rely on
 for n in speed_rpm load_Nm defect defect_bearing defect_width_mm defect_depth_mm defect_angle_deg spall spall_width_mm spall_depth_mm spall_length_mm sensor; do
   echo "$names" | grep -qx "$n" || bad "gearbox lacks parameter $n"
