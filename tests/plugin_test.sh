@@ -34,6 +34,9 @@ if "$H" check "$work/duffing.lua" --set amplitude_mm=2 >"$work/check" 2>&1 && gr
   ok "plugin loads in a model; FD Jacobian: $(grep 'fd check' "$work/check" | sed 's/ *fd check *//')"
 else bad "hertz check with the plugin: $(cat "$work/check")"; fi
 
+if "$H" elements --plugin libcubic_spring.so cubic_spring 2>&1 | grep -q "k3 .*N/m^3"; then ok "hertz elements --plugin lists the plugin's parameters"
+else bad "elements --plugin: $("$H" elements --plugin libcubic_spring.so cubic_spring 2>&1)"; fi
+
 # physics: the Duffing backbone and energy conservation
 for A in 0.3 1.0; do
   "$H" run "$work/duffing.lua" --set amplitude_mm=$A --rtol 1e-10 --out "$work/d$A.csv" -q 2>/dev/null
