@@ -144,7 +144,7 @@ int hz_run(const hz_model* m, hz_data* d, const hz_options* o, hz_sample_fn fn, 
 int hz_integrate(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler* s,
                  const hz_stepper* st, hz_error* err) {
   long ns = hz_sample_count(o), nsettle = (long)ceil(o->settle * o->fs - 1e-9);
-  double t = 0.0, last_wall = 0.0;
+  double t = 0.0, last_wall = hzu_wall_seconds(); /* first progress line after 0.25 s */
   int rc = 0;
   for (long k = -nsettle; k < ns; k++) {
     double tk = k < 0 ? o->settle + (double)k / o->fs : hz_sample_time(o, k);
