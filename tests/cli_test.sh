@@ -5,13 +5,7 @@ set -u
 HERTZ=$(realpath "$1")
 SRC=$2
 BAD=$SRC/tests/models/bad
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-pass=0
-fail=0
-
-ok() { pass=$((pass + 1)); echo "  ok  $1"; }
-bad() { fail=$((fail + 1)); echo "FAIL $1"; }
+. "$(dirname "$0")/test_lib.sh"
 
 # expect_error NAME WANT_RC MESSAGE_SUBSTRING -- ARGS...
 expect_error() {
@@ -126,5 +120,4 @@ done
 head -1 "$work/g1.npy" >/dev/null
 if "$HERTZ" check "$G" 2>/dev/null | grep -q "^DOFs        24$"; then ok "gearbox_24dof: 24 DOFs"; else bad "gearbox DOF count"; fi
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

@@ -7,12 +7,7 @@ set -u
 BUILD=$(realpath "$1")
 SRC=$(realpath "$2")
 PY=/usr/bin/python3
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-pass=0
-fail=0
-ok() { pass=$((pass + 1)); echo "  ok  $1"; }
-bad() { fail=$((fail + 1)); echo "FAIL $1"; }
+. "$(dirname "$0")/test_lib.sh"
 
 prefix=$work/prefix
 cmake --install "$BUILD" --prefix "$prefix" >/dev/null || { echo "FAIL install"; echo "0 passed, 1 failed"; exit 1; }
@@ -98,5 +93,4 @@ if cc -O2 $SAN "$SRC/examples/embed/embed.c" $(pkg-config --cflags --libs hertz)
   else bad "embed output differs from hertz run"; fi
 else bad "embed build: $(cat "$work/cc")"; fi
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

@@ -8,12 +8,7 @@ HERTZ=$(realpath "$1")
 SRC=$(realpath "$2")
 S=$SRC/tests/sweeps
 PY=/usr/bin/python3            # Debian's python3 with python3-numpy and python3-h5py
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-pass=0
-fail=0
-ok() { pass=$((pass + 1)); echo "  ok  $1"; }
-bad() { fail=$((fail + 1)); echo "FAIL $1"; }
+. "$(dirname "$0")/test_lib.sh"
 same_dataset() { # DIR1 DIR2: every .h5 and manifest.csv byte-identical
   local d1=$1 d2=$2 n=0
   for f in "$d1"/*.h5 "$d1"/manifest.csv; do
@@ -137,5 +132,4 @@ PY
 then ok "a failing case is recorded as failed with its error, the others complete (exit 2)"
 else bad "failing case: rc $rc $(cat "$work/err")"; fi
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish
