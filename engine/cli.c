@@ -96,6 +96,7 @@ static const char* RUN_HELP =
     "usage: hertz run MODEL.lua [--set NAME=VALUE]... [--t-end S] [--settle S] [--fs HZ]\n"
     "                 [--out FILE.csv|FILE.npy] [--solver cvode|ida|erk] [--linsol klu|dense]\n"
     "                 [--rtol R] [--atol KIND=A]... [--max-steps N] [--fd-jacobian] [--quiet]\n"
+    "                 [--step-log STEPS.csv]\n"
     "       hertz run --from RUN.csv.yaml [--out FILE] [other flags override]\n"
     "\n"
     "Integrates the model and writes its channels (first column t in s) and a YAML sidecar\n"
@@ -105,6 +106,8 @@ static const char* RUN_HELP =
     "angular_velocity; the default atol is rtol times 1e-6 m, 1e-3 rad, 1e-3 m/s, 0.1 rad/s.\n"
     "--fd-jacobian (with --linsol dense) lets SUNDIALS difference the Jacobian, for comparison.\n"
     "--solver erk: explicit Runge-Kutta (ARKODE, Verner 8(7)), no Jacobian; for benchmarks.\n"
+    "--step-log writes every accepted step (t, h, order, error-test failures so far) to a CSV\n"
+    "file, to see where the steps go; it is kept when the run fails.\n"
     "--from repeats an earlier run from its sidecar: the same model, parameters and solver\n"
     "settings give a bit-identical data file.\n";
 
@@ -161,6 +164,11 @@ static int parse_solver_flags(const char* cmd, int argc, char** argv, int* i, hz
   }
   *consumed = 0;
   return 0;
+}
+
+/* --step-log: one line per accepted step. */
+static void log_step(void* user, double t, double h, int order, long netf) {
+  fprintf(user, "%.17g,%.17g,%d,%ld\n", t, h, order, netf);
 }
 
 /* --from SIDECAR: the model, every parameter and the solver settings of an earlier run.  The
@@ -236,6 +244,7 @@ static int cmd_run(int argc, char** argv) {
   hz_cli_model cm;
   memset(&cm, 0, sizeof cm);
   const char* out = NULL;
+  const char* step_log = NULL;
   int quiet = 0;
   /* options are parsed twice: flags first into a scratch, applied after the model's defaults */
   hz_options cli;
@@ -264,6 +273,9 @@ static int cmd_run(int argc, char** argv) {
     if (strcmp(a, "--out") == 0 || strcmp(a, "-o") == 0) {
       if (i + 1 >= argc) return hz_cli_usage_error("run", "%s needs a file name", a);
       out = argv[++i];
+    } else if (strcmp(a, "--step-log") == 0) {
+      if (i + 1 >= argc) return hz_cli_usage_error("run", "%s needs a file name", a);
+      step_log = argv[++i];
     } else if (strcmp(a, "--quiet") == 0 || strcmp(a, "-q") == 0) {
       quiet = 1;
     } else {
@@ -296,12 +308,27 @@ static int cmd_run(int argc, char** argv) {
     strncat(defout, ".csv", sizeof defout - strlen(defout) - 1);
     out = defout;
   }
+  FILE* steps = NULL;
+  if (step_log) {
+    if (!(steps = fopen(step_log, "w"))) {
+      fprintf(stderr, "hertz run: --step-log %s: cannot write: %s\n", step_log, strerror(errno));
+      return hz_cli_unload(&cm), 1;
+    }
+    fputs("t,h,order,err_test_fails\n", steps);
+    o.on_step = log_step;
+    o.on_step_user = steps;
+  }
   hz_writer* w = hz_writer_open(out, cm.model, (long)floor(o.t_end * o.fs + 0.5), &err);
-  if (!w) return rc = hz_cli_fail(&err), hz_cli_unload(&cm), rc;
+  if (!w) {
+    if (steps) fclose(steps);
+    return rc = hz_cli_fail(&err), hz_cli_unload(&cm), rc;
+  }
   rc = hz_run(cm.model, cm.data, &o, hz_writer_sample, w, &err);
-  if (rc) {
+  int log_failed = steps && fclose(steps);
+  if (log_failed) fprintf(stderr, "hertz run: --step-log %s: write failed\n", step_log);
+  if (rc || log_failed) {
     hz_writer_abort(w);
-    rc = hz_cli_fail(&err);
+    rc = rc ? hz_cli_fail(&err) : 1;
     hz_cli_unload(&cm);
     return rc;
   }

@@ -57,6 +57,14 @@ static void collect_stats(void* mem, hz_stats* st) {
   CVodeGetLastStep(mem, &h), st->last_step = h;
 }
 
+static void last_step(void* mem, long* nst, double* t, double* h, int* q, long* netf) {
+  CVodeGetNumSteps(mem, nst);
+  CVodeGetCurrentTime(mem, t);
+  CVodeGetLastStep(mem, h);
+  CVodeGetLastOrder(mem, q);
+  CVodeGetNumErrTestFails(mem, netf);
+}
+
 typedef struct cvode_step {
   void* mem;
   N_Vector y, ele, w;
@@ -84,7 +92,7 @@ int hz_run_cvode(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler*
   SUNMatrix A = NULL;
   SUNLinearSolver LS = NULL;
   void* mem = NULL;
-  cv_user u = {m, d, o, NULL};
+  cv_user u = {m, d, o, NULL, NULL, last_step, 0};
   int rc = 0, n = m->nstate;
   if (HZ_SUNCONTEXT_CREATE(&ctx)) return hzu_error(err, HZ_ERR_MEMORY, "SUNContext_Create failed");
   y = N_VNew_Serial(n, ctx);
@@ -97,6 +105,7 @@ int hz_run_cvode(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler*
   }
   memcpy(N_VGetArrayPointer(y), d->y, (size_t)n * sizeof(double));
   mem = CVodeCreate(CV_BDF, ctx);
+  u.mem = mem;
   if (!mem || CVodeInit(mem, rhs, 0.0, y) || CVodeSetUserData(mem, &u) ||
       CVodeWFtolerances(mem, hz_sun_ewt) || CVodeSetMaxNumSteps(mem, o->max_steps) ||
       CVodeSetStopTime(mem, o->settle + o->t_end)) {

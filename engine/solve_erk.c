@@ -32,6 +32,14 @@ static void collect_stats(void* mem, hz_stats* st) {
   ERKStepGetLastStep(mem, &h), st->last_step = h;
 }
 
+static void last_step(void* mem, long* nst, double* t, double* h, int* q, long* netf) {
+  ERKStepGetNumSteps(mem, nst);
+  ERKStepGetCurrentTime(mem, t);
+  ERKStepGetLastStep(mem, h);
+  *q = 8; /* Verner 8(7): the solution is propagated with the 8th-order weights */
+  ERKStepGetNumErrTestFails(mem, netf);
+}
+
 typedef struct erk_step {
   void* mem;
   N_Vector y, ele, w;
@@ -57,7 +65,7 @@ int hz_run_erk(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler* s
   SUNContext ctx = NULL;
   N_Vector y = NULL, ele = NULL, w = NULL;
   void* mem = NULL;
-  erk_user u = {m, d, o, NULL};
+  erk_user u = {m, d, o, NULL, NULL, last_step, 0};
   int rc = 0, n = m->nstate;
   if (HZ_SUNCONTEXT_CREATE(&ctx)) return hzu_error(err, HZ_ERR_MEMORY, "SUNContext_Create failed");
   y = N_VNew_Serial(n, ctx);
@@ -69,6 +77,7 @@ int hz_run_erk(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler* s
   }
   memcpy(N_VGetArrayPointer(y), d->y, (size_t)n * sizeof(double));
   mem = ERKStepCreate(rhs, 0.0, y, ctx);
+  u.mem = mem;
   if (!mem || ERKStepSetUserData(mem, &u) || ERKStepWFtolerances(mem, hz_sun_ewt) ||
       ERKStepSetTableNum(mem, ARKODE_VERNER_8_5_6) || ERKStepSetMaxNumSteps(mem, o->max_steps) ||
       ERKStepSetStopTime(mem, o->settle + o->t_end)) {

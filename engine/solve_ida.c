@@ -63,6 +63,14 @@ static void collect_stats(void* mem, hz_stats* st) {
   IDAGetLastStep(mem, &h), st->last_step = h;
 }
 
+static void last_step(void* mem, long* nst, double* t, double* h, int* q, long* netf) {
+  IDAGetNumSteps(mem, nst);
+  IDAGetCurrentTime(mem, t);
+  IDAGetLastStep(mem, h);
+  IDAGetLastOrder(mem, q);
+  IDAGetNumErrTestFails(mem, netf);
+}
+
 typedef struct ida_step {
   void* mem;
   N_Vector y, ele, w, yp;
@@ -89,7 +97,7 @@ int hz_run_ida(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler* s
   SUNMatrix A = NULL;
   SUNLinearSolver LS = NULL;
   void* mem = NULL;
-  ida_user u = {m, d, o, NULL};
+  ida_user u = {m, d, o, NULL, NULL, last_step, 0};
   int rc = 0, n = m->nstate, nd = m->ndof;
   if (HZ_SUNCONTEXT_CREATE(&ctx)) return hzu_error(err, HZ_ERR_MEMORY, "SUNContext_Create failed");
   y = N_VNew_Serial(n, ctx);
@@ -117,6 +125,7 @@ int hz_run_ida(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler* s
   for (int i = 0; i < n; i++) ID[i] = i < 2 * nd ? 1.0 : 0.0;
 
   mem = IDACreate(ctx);
+  u.mem = mem;
   if (!mem || IDAInit(mem, res, 0.0, y, yp) || IDASetUserData(mem, &u) ||
       IDAWFtolerances(mem, hz_sun_ewt) || IDASetMaxNumSteps(mem, o->max_steps) || IDASetId(mem, id) ||
       IDASetStopTime(mem, o->settle + o->t_end) ||

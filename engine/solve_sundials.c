@@ -11,6 +11,16 @@
 int hz_sun_ewt(N_Vector y, N_Vector w, void* user) {
   hz_sun_user* u = user;
   hz_error_weights(u->m, u->o, N_VGetArrayPointer(y), N_VGetArrayPointer(w));
+  if (u->o->on_step && u->mem && u->last_step) {
+    long nst, netf;
+    double t, h;
+    int q;
+    u->last_step(u->mem, &nst, &t, &h, &q, &netf);
+    if (nst > u->nst_seen) { /* it is called again at the same step when a new output begins */
+      u->nst_seen = nst;
+      u->o->on_step(u->o->on_step_user, t, h, q, netf);
+    }
+  }
   return 0;
 }
 

@@ -17,9 +17,14 @@ typedef struct hz_sun_user {
   hz_data* d;
   const hz_options* o;
   double* vals; /* (nnz) scratch for the dense path */
+  /* the step hook (o->on_step): the integrator's memory and how to ask it about its last step */
+  void* mem;
+  void (*last_step)(void* mem, long* nst, double* t, double* h, int* order, long* netf);
+  long nst_seen; /* steps already reported */
 } hz_sun_user;
 
-/* The error weights of hz_error_weights, as a CVEwtFn / IDAEwtFn / ARKEwtFn. */
+/* The error weights of hz_error_weights, as a CVEwtFn / IDAEwtFn / ARKEwtFn.  SUNDIALS calls it
+ * before every step but the first, so it also reports each newly accepted step to o->on_step. */
 int hz_sun_ewt(N_Vector y, N_Vector w, void* user);
 /* A sparse Jacobian's index arrays from the cached pattern (SUNDIALS zeroes them each time). */
 void hz_sun_pattern(const hz_model* m, SUNMatrix J);

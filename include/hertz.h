@@ -152,6 +152,12 @@ typedef enum hz_state_kind {
   HZ_KIND_MULTIPLIER, HZ_NKIND
 } hz_state_kind;
 
+/* A diagnostic hook, called once after each accepted integrator step (not after the last one of
+ * the run): the time the step reached, its size, the method order it used, and the error-test
+ * failures so far (failed attempts are not steps; the running count shows where they happen).
+ * It runs inside the integration and must not touch the data; keep it cheap. */
+typedef void (*hz_step_fn)(void* user, double t, double h, int order, long err_test_fails);
+
 typedef struct hz_options {
   hz_solver solver;
   hz_linsol linsol;
@@ -163,6 +169,8 @@ typedef struct hz_options {
   long max_steps;        /* per output interval */
   int fd_jacobian;       /* 1: let SUNDIALS difference the Jacobian (dense only), for comparison */
   int progress;          /* 1: progress line on stderr */
+  hz_step_fn on_step;    /* NULL, or a diagnostic called after each accepted step */
+  void* on_step_user;
 } hz_options;
 
 typedef struct hz_stats {

@@ -47,6 +47,8 @@ local spall    = param{name = "spall", default = false, doc = "tooth spall on pi
 local swidth   = param{name = "spall_width_mm", default = 25, unit = "mm", min = 0, doc = "spall width Ws (Table 7: the full 25 mm)"}
 local sdepth   = param{name = "spall_depth_mm", default = 1, unit = "mm", min = 0, doc = "spall depth h"}
 local slength  = param{name = "spall_length_mm", default = 2, unit = "mm", min = 0, doc = "spall length S along the profile"}
+local mesh_k   = param{name = "mesh_stiffness", default = "tvms", choices = {"tvms", "mean"},
+                       doc = "tvms: the time-varying mesh stiffness; mean: frozen at its healthy mean (no mesh excitation, no spall)"}
 local sensor   = param{name = "sensor", default = "1y", choices = {"1x", "1y", "2x", "2y", "3x", "3y", "4x", "4y"},
                        doc = "the `sensor` channel: housing number and direction (acceleration, m/s^2)"}
 
@@ -87,7 +89,8 @@ if spall then
 end
 gear_mesh{name = "mesh", pinion = pinion, gear = gear, module = m, z_pinion = z1, z_gear = z2,
           pressure_angle = a0, width = mm(25), bore_pinion = mm(10), bore_gear = mm(17.5),
-          E = E, nu = nu, damping_ratio = zeta_m, spalls = spalls}
+          E = E, nu = nu, damping_ratio = zeta_m, spalls = spalls,
+          constant_stiffness = (mesh_k == "mean")}
 
 -- the load zone: the mesh pushes the pinion along -n (phi ~ -110 deg), the gear along +n (70 deg)
 if dbearing >= 3 and dangle == -110 then dangle = 70 end

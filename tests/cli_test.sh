@@ -120,4 +120,30 @@ done
 head -1 "$work/g1.npy" >/dev/null
 if "$HERTZ" check "$G" 2>/dev/null | grep -q "^DOFs        24$"; then ok "gearbox_24dof: 24 DOFs"; else bad "gearbox DOF count"; fi
 
+# --step-log: one line per accepted step but the last; consecutive times differ by the logged
+# step; orders in the method's range; the hook does not change the data file
+M=$SRC/models/examples/two_mass.lua
+"$HERTZ" run "$M" --t-end 0.2 --out "$work/s0.csv" -q
+for sv in cvode:1:5 ida:1:5 erk:8:8; do
+  IFS=: read -r name qlo qhi <<<"$sv"
+  "$HERTZ" run "$M" --solver "$name" --t-end 0.2 --out "$work/s.csv" --step-log "$work/steps.csv" -q
+  steps=$(awk '/^  steps:/ {print $2}' "$work/s.csv.yaml")
+  verdict=$(awk -F, -v qlo="$qlo" -v qhi="$qhi" -v tend=0.2 '
+    NR == 1 { if ($0 != "t,h,order,err_test_fails") { print "header " $0; exit } next }
+    { if (NR > 2 && ($1 <= tp || ($1 - tp - $2) * ($1 - tp - $2) > 1e-24 * $1 * $1)) { print "line " NR ": t " $1 " after " tp " with h " $2; exit }
+      if ($3 < qlo || $3 > qhi) { print "line " NR ": order " $3; exit }
+      if ($4 < fp) { print "line " NR ": failures went down"; exit }
+      tp = $1; fp = $4; n++ }
+    END { if (tp > tend) print "past t_end: " tp; print "lines " n }' "$work/steps.csv" | tr '\n' ' ')
+  if [ "$verdict" = "lines $((steps - 1)) " ]; then ok "--step-log $name: $((steps - 1)) steps logged of $steps, times and orders consistent"
+  else bad "--step-log $name: $verdict (sidecar steps $steps)"; fi
+done
+"$HERTZ" run "$M" --t-end 0.2 --out "$work/s1.csv" --step-log "$work/steps.csv" -q
+cmp -s "$work/s0.csv" "$work/s1.csv" && ok "--step-log leaves the data file bit-identical" || bad "--step-log changed the data file"
+# a failed run keeps its step log (that is when it is wanted), and writes no data
+"$HERTZ" run "$M" --max-steps 3 --out "$work/out.csv" --step-log "$work/fail.csv" -q 2>/dev/null
+n=$(($(wc -l <"$work/fail.csv") - 1))
+if [ ! -e "$work/out.csv" ] && [ "$n" -ge 2 ]; then ok "failed run: no data, $n steps in its log"; else bad "failed run: data $(ls "$work"/out.csv 2>&1), $n logged"; fi
+expect_error "unwritable --step-log" 1 "--step-log $work/no/such/dir/steps.csv: cannot write" -- run "$M" $O --step-log "$work/no/such/dir/steps.csv"
+
 finish
