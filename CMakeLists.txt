@@ -41,6 +41,9 @@ file(GLOB HERTZ_ENGINE_SOURCES CONFIGURE_DEPENDS engine/*.c)
 list(FILTER HERTZ_ENGINE_SOURCES EXCLUDE REGEX ".*/cli[^/]*\\.c$")
 file(GLOB HERTZ_ELEMENT_SOURCES CONFIGURE_DEPENDS elements/*.c)
 add_library(hertz_core STATIC ${HERTZ_ENGINE_SOURCES} ${HERTZ_ELEMENT_SOURCES})
+# the small-vector kernels run ~40 times a step: let the compiler vectorize them (with aliasing
+# checks, which -O2's cheap cost model refuses); no -ffast-math, so the arithmetic is unchanged
+set_source_files_properties(engine/nvector_small.c PROPERTIES COMPILE_OPTIONS "-O3")
 set_target_properties(hertz_core PROPERTIES POSITION_INDEPENDENT_CODE ON OUTPUT_NAME hertz)
 target_include_directories(hertz_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${KLU_INCLUDE_DIR})

@@ -37,7 +37,9 @@ hz_data* hz_data_new(const hz_model* m, hz_error* err) {
   d->y = calloc((size_t)m->nstate, sizeof(double));
   d->vmean = calloc((size_t)m->ndof, sizeof(double));
   d->eout = calloc((size_t)(m->nout ? m->nout : 1), sizeof(double));
-  if (!d->f || !d->lq || !d->lv || !d->lf || !d->lg || !d->jq || !d->jv || !d->jl || !d->jgq ||
+  d->tol_rel = calloc((size_t)m->nstate, sizeof(double));
+  d->tol_abs = calloc((size_t)m->nstate, sizeof(double));
+  if (!d->tol_rel || !d->tol_abs ||!d->f || !d->lq || !d->lv || !d->lf || !d->lg || !d->jq || !d->jv || !d->jl || !d->jgq ||
       !d->jgv || !d->work || !d->g || !d->ydot || !d->y || !d->vmean || !d->eout) {
     hz_data_free(d);
     hzu_error(err, HZ_ERR_MEMORY, "out of memory");
@@ -50,7 +52,7 @@ hz_data* hz_data_new(const hz_model* m, hz_error* err) {
 void hz_data_free(hz_data* d) {
   if (!d) return;
   double* arrays[] = {d->f,  d->lq,   d->lv, d->lf,   d->lg,    d->jq,   d->jv, d->jl, d->jgq,
-                      d->jgv, d->work, d->g, d->ydot, d->y, d->vmean, d->eout};
+                      d->jgv, d->work, d->g, d->ydot, d->y, d->vmean, d->eout, d->tol_rel, d->tol_abs};
   for (size_t k = 0; k < sizeof arrays / sizeof *arrays; k++) free(arrays[k]);
   free(d);
 }

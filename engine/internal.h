@@ -135,6 +135,8 @@ struct hz_data {
   double* y;        /* (nstate) state at the end of the last run */
   double* vmean;    /* (ndof) mean velocities over the recorded run */
   double* eout;     /* (nout) element outputs */
+  double* tol_rel;  /* (nstate) relative tolerance of the current run per state (0: angles) */
+  double* tol_abs;  /* (nstate) absolute tolerance of the current run per state */
   hz_stats stats;
   hz_failure fail;
 };
@@ -186,7 +188,10 @@ void hz_progress_end(const hz_options* o);
 void hz_explain_failure(const hz_model* m, hz_data* d, const char* solver, int flag, double t,
                         const double* ele, const double* ewt, hz_error* err);
 /* Error weights: w_i = 1 / (rtol*|y_i|*rel_i + atol_i); angles are weighted absolutely. */
-void hz_error_weights(const hz_model* m, const hz_options* o, const double* y, double* w);
+/* d->tol_rel, d->tol_abs from the options (at the start of a run). */
+void hz_tolerances(const hz_model* m, const hz_options* o, hz_data* d);
+/* w = 1 / (tol_rel |y| + tol_abs): the integrators' error weights. */
+void hz_error_weights(const hz_model* m, const hz_data* d, const double* y, double* w);
 
 /* ---- registry (elements/registry.c) ----------------------------------------------------- */
 

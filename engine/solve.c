@@ -29,15 +29,20 @@ void hz_options_default(hz_options* o, const hz_model* m) {
   o->max_steps = 20000;
 }
 
-void hz_error_weights(const hz_model* m, const hz_options* o, const double* y, double* w) {
+void hz_tolerances(const hz_model* m, const hz_options* o, hz_data* d) {
   double atol[HZ_NKIND];
   for (int k = 0; k < HZ_NKIND; k++)
     atol[k] = o->atol[k] > 0 ? o->atol[k] : o->rtol * hz_atol_scale((hz_state_kind)k);
   for (int i = 0; i < m->nstate; i++) {
     hz_state_kind k = hz_state_kind_of(m, i);
-    double rel = (k == HZ_KIND_ANGLE) ? 0.0 : o->rtol * fabs(y[i]);
-    w[i] = 1.0 / (rel + atol[k]);
+    d->tol_rel[i] = k == HZ_KIND_ANGLE ? 0.0 : o->rtol;
+    d->tol_abs[i] = atol[k];
   }
+}
+
+/* called before every step: per-state tolerances, no branches */
+void hz_error_weights(const hz_model* m, const hz_data* d, const double* y, double* w) {
+  for (int i = 0; i < m->nstate; i++) w[i] = 1.0 / (d->tol_rel[i] * fabs(y[i]) + d->tol_abs[i]);
 }
 
 int hz_sampler_take(hz_sampler* s, double t, const double* y) {
@@ -125,6 +130,7 @@ int hz_run(const hz_model* m, hz_data* d, const hz_options* o, hz_sample_fn fn, 
   s.chan = calloc((size_t)(m->nchan ? m->nchan : 1), sizeof *s.chan);
   if (!s.chan) return hzu_error(err, HZ_ERR_MEMORY, "out of memory");
   hz_initial_state(m, d->y);
+  hz_tolerances(m, o, d);
   double t0 = hzu_wall_seconds();
   int rc = hz_consistent_multipliers(m, d, 0.0, d->y, err);
   if (!rc)

@@ -24,13 +24,30 @@ static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* ud) {
   return hz_rhs(u->m, u->d, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)) ? -1 : 0;
 }
 
-static int jac_sparse(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* ud,
-                      N_Vector t1, N_Vector t2, N_Vector t3) {
+/* The Newton matrix I - gamma J on the cached pattern, in place of CVODE's own assembly (which
+ * zeroes the matrix, calls the Jacobian, copies it aside, copies it back and adds the identity
+ * with a search for the diagonal): J is kept in u->vals and re-evaluated only when CVODE asks
+ * (jok false). The arithmetic is the same: (-gamma J) + 1 on the diagonal. */
+static int linsys_sparse(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix A, sunbooleantype jok,
+                         sunbooleantype* jcur, sunrealtype gamma, void* ud, N_Vector t1,
+                         N_Vector t2, N_Vector t3) {
   (void)fy, (void)t1, (void)t2, (void)t3;
   cv_user* u = ud;
   const hz_model* m = u->m;
-  hz_sun_pattern(m, J);
-  return hz_jacobian(m, u->d, t, N_VGetArrayPointer(y), SUNSparseMatrix_Data(J));
+  if (!jok) {
+    if (hz_jacobian(m, u->d, t, N_VGetArrayPointer(y), u->vals)) return -1;
+    u->jac_evals++;
+  }
+  *jcur = !jok;
+  if (!u->pattern_set) { /* SUNDIALS leaves A's index arrays alone on this path */
+    hz_sun_pattern(m, A);
+    u->pattern_set = 1;
+  }
+  sunrealtype* a = SUNSparseMatrix_Data(A);
+  const double* j = u->vals;
+  for (int s = 0; s < m->nnz; s++) a[s] = -gamma * j[s];
+  for (int i = 0; i < m->nstate; i++) a[m->diag_slot[i]] += 1.0;
+  return 0;
 }
 
 static int jac_dense(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* ud, N_Vector t1,
@@ -68,6 +85,7 @@ static void last_step(void* mem, long* nst, double* t, double* h, int* q, long* 
 typedef struct cvode_step {
   void* mem;
   N_Vector y, ele, w;
+  const cv_user* u;
 } cvode_step;
 
 static int advance(void* self, double tout, double* t) {
@@ -75,7 +93,11 @@ static int advance(void* self, double tout, double* t) {
   return CVode(c->mem, tout, c->y, t, CV_NORMAL);
 }
 static const double* state(void* self) { return N_VGetArrayPointer(((cvode_step*)self)->y); }
-static void stats(void* self, hz_stats* st) { collect_stats(((cvode_step*)self)->mem, st); }
+static void stats(void* self, hz_stats* st) {
+  const cvode_step* c = self;
+  collect_stats(c->mem, st);
+  if (c->u->jac_evals) st->jac_evals = c->u->jac_evals; /* the linear-system path counts them */
+}
 static void failure(void* self, double* t, const double** ele, const double** w) {
   cvode_step* c = self;
   CVodeGetEstLocalErrors(c->mem, c->ele);
@@ -92,7 +114,7 @@ int hz_run_cvode(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler*
   SUNMatrix A = NULL;
   SUNLinearSolver LS = NULL;
   void* mem = NULL;
-  cv_user u = {m, d, o, NULL, NULL, last_step, 0};
+  cv_user u = {.m = m, .d = d, .o = o, .last_step = last_step};
   int rc = 0, n = m->nstate;
   if (HZ_SUNCONTEXT_CREATE(&ctx)) return hzu_error(err, HZ_ERR_MEMORY, "SUNContext_Create failed");
   y = N_VNew_Serial(n, ctx);
@@ -103,6 +125,7 @@ int hz_run_cvode(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler*
     rc = hzu_error(err, HZ_ERR_MEMORY, "out of memory");
     goto done;
   }
+  hz_sun_small_vector_ops(y); /* the template every internal vector is cloned from */
   memcpy(N_VGetArrayPointer(y), d->y, (size_t)n * sizeof(double));
   mem = CVodeCreate(CV_BDF, ctx);
   u.mem = mem;
@@ -117,10 +140,10 @@ int hz_run_cvode(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler*
     rc = hzu_error(err, HZ_ERR_SOLVER, "CVODE linear solver set-up failed");
     goto done;
   }
-  if (o->linsol == HZ_KLU) CVodeSetJacFn(mem, jac_sparse);
+  if (o->linsol == HZ_KLU) CVodeSetLinSysFn(mem, linsys_sparse);
   else if (!o->fd_jacobian) CVodeSetJacFn(mem, jac_dense);
 
-  cvode_step stp = {mem, y, ele, w};
+  cvode_step stp = {mem, y, ele, w, &u};
   hz_stepper st = {"CVODE", &stp, advance, state, stats, failure};
   rc = hz_integrate(m, d, o, s, &st, err);
 done:

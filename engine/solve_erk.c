@@ -65,7 +65,7 @@ int hz_run_erk(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler* s
   SUNContext ctx = NULL;
   N_Vector y = NULL, ele = NULL, w = NULL;
   void* mem = NULL;
-  erk_user u = {m, d, o, NULL, NULL, last_step, 0};
+  erk_user u = {.m = m, .d = d, .o = o, .last_step = last_step};
   int rc = 0, n = m->nstate;
   if (HZ_SUNCONTEXT_CREATE(&ctx)) return hzu_error(err, HZ_ERR_MEMORY, "SUNContext_Create failed");
   y = N_VNew_Serial(n, ctx);
@@ -75,6 +75,7 @@ int hz_run_erk(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler* s
     rc = hzu_error(err, HZ_ERR_MEMORY, "out of memory");
     goto done;
   }
+  hz_sun_small_vector_ops(y); /* the template every internal vector is cloned from */
   memcpy(N_VGetArrayPointer(y), d->y, (size_t)n * sizeof(double));
   mem = ERKStepCreate(rhs, 0.0, y, ctx);
   u.mem = mem;

@@ -97,7 +97,7 @@ int hz_run_ida(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler* s
   SUNMatrix A = NULL;
   SUNLinearSolver LS = NULL;
   void* mem = NULL;
-  ida_user u = {m, d, o, NULL, NULL, last_step, 0};
+  ida_user u = {.m = m, .d = d, .o = o, .last_step = last_step};
   int rc = 0, n = m->nstate, nd = m->ndof;
   if (HZ_SUNCONTEXT_CREATE(&ctx)) return hzu_error(err, HZ_ERR_MEMORY, "SUNContext_Create failed");
   y = N_VNew_Serial(n, ctx);
@@ -110,6 +110,8 @@ int hz_run_ida(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler* s
     rc = hzu_error(err, HZ_ERR_MEMORY, "out of memory");
     goto done;
   }
+  hz_sun_small_vector_ops(y); /* y and yp are the templates IDA clones */
+  hz_sun_small_vector_ops(yp);
   double* Y = N_VGetArrayPointer(y);
   double* YP = N_VGetArrayPointer(yp);
   memcpy(Y, d->y, (size_t)n * sizeof(double));

@@ -10,7 +10,7 @@
 
 int hz_sun_ewt(N_Vector y, N_Vector w, void* user) {
   hz_sun_user* u = user;
-  hz_error_weights(u->m, u->o, N_VGetArrayPointer(y), N_VGetArrayPointer(w));
+  hz_error_weights(u->m, u->d, N_VGetArrayPointer(y), N_VGetArrayPointer(w));
   if (u->o->on_step && u->mem && u->last_step) {
     long nst, netf;
     double t, h;

@@ -21,11 +21,16 @@ typedef struct hz_sun_user {
   void* mem;
   void (*last_step)(void* mem, long* nst, double* t, double* h, int* order, long* netf);
   long nst_seen; /* steps already reported */
+  long jac_evals;   /* counted by the CVODE linear-system function (CVODE does not) */
+  int pattern_set;  /* the sparse Newton matrix has its index arrays */
 } hz_sun_user;
 
 /* The error weights of hz_error_weights, as a CVEwtFn / IDAEwtFn / ARKEwtFn.  SUNDIALS calls it
  * before every step but the first, so it also reports each newly accepted step to o->on_step. */
 int hz_sun_ewt(N_Vector y, N_Vector w, void* user);
+/* Faster kernels for the vector operations that dominate a step on a small state
+ * (engine/nvector_small.c); call on the template vector before the integrator clones it. */
+void hz_sun_small_vector_ops(N_Vector v);
 /* A sparse Jacobian's index arrays from the cached pattern (SUNDIALS zeroes them each time). */
 void hz_sun_pattern(const hz_model* m, SUNMatrix J);
 /* The pattern's values scattered into a dense matrix. */

@@ -1,18 +1,27 @@
 /*
- * test_noalloc.c — nothing allocates in the right-hand side or the Jacobian assembly.  The
- * test binary is linked with --wrap=malloc/calloc/realloc/free, so every allocation the engine
- * and the elements make passes through the counters below; 10,000 evaluations of the reference
- * gearbox (bearings with defects, a spalled mesh) must make none.
+ * test_noalloc.c — nothing allocates per step.  Every allocation of the process is counted: the
+ * test program defines malloc, calloc, realloc and the aligned allocators itself, and the
+ * dynamic linker binds every shared library's calls to them (SUNDIALS, KLU, libc's own), so
+ * the count covers the integrators and the linear solvers, not only hertz.  10,000 evaluations
+ * of the reference gearbox (bearings with defects, a spalled mesh) must make none, and neither
+ * may thousands of whole integrator steps with each solver.
+ *
+ * Under AddressSanitizer, which owns the allocator, the test counts through the linker's
+ * --wrap instead (tests/CMakeLists.txt): hertz's own calls only.
  */
 #include <stddef.h>
 
+#include <nvector/nvector_serial.h>
+
 #include "internal.h"
+#include "sundials_compat.h"
 #include "test_util.h"
 
+static long allocations;
+#if defined(__SANITIZE_ADDRESS__)
 void* __real_malloc(size_t n);
 void* __real_calloc(size_t n, size_t s);
 void* __real_realloc(void* p, size_t n);
-static long allocations;
 void* __wrap_malloc(size_t n) {
   allocations++;
   return __real_malloc(n);
@@ -24,6 +33,46 @@ void* __wrap_calloc(size_t n, size_t s) {
 void* __wrap_realloc(void* p, size_t n) {
   allocations++;
   return __real_realloc(p, n);
+}
+#define COUNTED "hertz's own allocations (ASan build)"
+#else
+/* glibc's allocator under its exported names; free needs no wrapper */
+void* __libc_malloc(size_t n);
+void* __libc_calloc(size_t n, size_t s);
+void* __libc_realloc(void* p, size_t n);
+void* __libc_memalign(size_t align, size_t n);
+void* malloc(size_t n) {
+  allocations++;
+  return __libc_malloc(n);
+}
+void* calloc(size_t n, size_t s) {
+  allocations++;
+  return __libc_calloc(n, s);
+}
+void* realloc(void* p, size_t n) {
+  allocations++;
+  return __libc_realloc(p, n);
+}
+void* aligned_alloc(size_t align, size_t n) {
+  allocations++;
+  return __libc_memalign(align, n);
+}
+int posix_memalign(void** p, size_t align, size_t n) {
+  allocations++;
+  *p = __libc_memalign(align, n);
+  return *p ? 0 : 12; /* ENOMEM */
+}
+#define COUNTED "every allocation of the process"
+#endif
+
+/* the step hook: the allocation count when the 20th step is done, and at the latest step */
+typedef struct step_count {
+  long steps, at_20, latest;
+} step_count;
+static void on_step(void* user, double t, double h, int order, long netf) {
+  step_count* c = user;
+  if (++c->steps == 20) c->at_20 = allocations;
+  c->latest = allocations;
 }
 
 int main(void) {
@@ -50,11 +99,39 @@ int main(void) {
   long during = allocations - before;
   CHECK(during == 0, "%ld allocations in 10,000 right-hand sides, 1,000 Jacobians and 100 samples", during);
   printf("  --  gearbox: %ld allocations in 10,000 RHS, 2,000 Jacobian and 100 channel evaluations\n", during);
+  /* whole integrator steps: after the first 20 (set-up, the first factorization), none of the
+   * integrators allocates — SUNDIALS, KLU's refactorizations, the engine, the output */
+  const char* names[] = {"CVODE + KLU", "CVODE + dense", "IDA + KLU", "ARKODE ERK"};
+  for (int k = 0; k < 4; k++) {
+    hz_options o;
+    hz_options_default(&o, m);
+    o.solver = k == 2 ? HZ_IDA : k == 3 ? HZ_ERK : HZ_CVODE;
+    o.linsol = k == 1 ? HZ_DENSE : HZ_KLU;
+    o.t_end = 0.02, o.settle = 0.01, o.fs = 20000;
+    step_count c = {0, 0, 0};
+    o.on_step = on_step, o.on_step_user = &c;
+    int rc = hz_run(m, d, &o, NULL, NULL, &err);
+    CHECK(rc == 0, "%s: %s", names[k], err.msg);
+    CHECK(c.steps > 1000 && c.latest - c.at_20 == 0, "%s: %ld allocations in steps 20 to %ld", names[k],
+          c.latest - c.at_20, c.steps);
+    printf("  --  %s: %ld allocations in steps 20 to %ld of the faulted gearbox\n", names[k], c.latest - c.at_20, c.steps);
+  }
+  printf("  --  counted: %s\n", COUNTED);
   /* the counter works: compiling a model allocates */
   before = allocations;
   hz_model* m2 = hzt_model("models/examples/two_mass.lua", NULL, 0);
   CHECK(allocations - before > 10, "the allocation counter saw %ld allocations while compiling", allocations - before);
   hz_model_free(m2);
+#if !defined(__SANITIZE_ADDRESS__)
+  /* ... and it sees inside the shared libraries: a SUNDIALS vector is allocated by libsundials */
+  SUNContext ctx;
+  HZ_SUNCONTEXT_CREATE(&ctx);
+  before = allocations;
+  N_Vector v = N_VNew_Serial(48, ctx);
+  CHECK(allocations - before >= 2, "the counter saw %ld allocations in N_VNew_Serial (want >= 2)", allocations - before);
+  N_VDestroy(v);
+  SUNContext_Free(&ctx);
+#endif
   free(y), free(yp), free(f), free(vals), free(out);
   hz_data_free(d);
   hz_model_free(m);
