@@ -94,7 +94,7 @@ void hz_cli_unload(hz_cli_model* cm) {
 
 static const char* RUN_HELP =
     "usage: hertz run MODEL.lua [--set NAME=VALUE]... [--t-end S] [--settle S] [--fs HZ]\n"
-    "                 [--out FILE.csv|FILE.npy] [--solver cvode|ida|erk] [--linsol klu|dense]\n"
+    "                 [--out FILE.csv|FILE.npy] [--solver cvode|ida|erk] [--linsol klu|dense|klu-full]\n"
     "                 [--rtol R] [--atol KIND=A]... [--max-steps N] [--fd-jacobian] [--quiet]\n"
     "                 [--step-log STEPS.csv]\n"
     "       hertz run --from RUN.csv.yaml [--out FILE] [other flags override]\n"
@@ -137,9 +137,8 @@ static int parse_solver_flags(const char* cmd, int argc, char** argv, int* i, hz
     return 0;
   }
   if (strcmp(a, "--linsol") == 0) {
-    if (!v || (strcmp(v, "klu") && strcmp(v, "dense")))
-      return hz_cli_usage_error(cmd, "--linsol must be klu or dense, got '%s'", v ? v : "");
-    o->linsol = strcmp(v, "dense") == 0 ? HZ_DENSE : HZ_KLU;
+    if (hz_linsol_parse(v, &o->linsol))
+      return hz_cli_usage_error(cmd, "--linsol must be klu, dense or klu-full, got '%s'", v ? v : "");
     ++*i;
     return 0;
   }
@@ -225,7 +224,10 @@ static int from_sidecar(const char* path, hz_cli_model* cm, hz_options* o) {
       o->solver = strcmp(sv, "ida") == 0 ? HZ_IDA : strcmp(sv, "erk") == 0 ? HZ_ERK : HZ_CVODE;
     }
     v = hz_yaml_get(&doc, solver, "linear_solver");
-    if (v) o->linsol = strcmp((char*)v->data.scalar.value, "dense") == 0 ? HZ_DENSE : HZ_KLU;
+    if (v && hz_linsol_parse((char*)v->data.scalar.value, &o->linsol)) {
+      fprintf(stderr, "hertz run: --from %s: unknown linear_solver '%s'\n", path, (char*)v->data.scalar.value);
+      rc = 1;
+    }
     v = hz_yaml_get(&doc, solver, "jacobian");
     if (v) o->fd_jacobian = strcmp((char*)v->data.scalar.value, "finite-difference") == 0;
     yaml_node_t* atol = hz_yaml_get(&doc, solver, "atol");

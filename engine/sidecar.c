@@ -16,7 +16,16 @@
 #include "internal.h"
 
 const char* hz_solver_name(hz_solver s) { return s == HZ_IDA ? "ida" : s == HZ_ERK ? "erk" : "cvode"; }
-const char* hz_linsol_name(hz_linsol s) { return s == HZ_DENSE ? "dense" : "klu"; }
+const char* hz_linsol_name(hz_linsol s) {
+  return s == HZ_DENSE ? "dense" : s == HZ_KLU_FULL ? "klu-full" : "klu";
+}
+
+int hz_linsol_parse(const char* name, hz_linsol* out) {
+  static const hz_linsol all[] = {HZ_KLU, HZ_DENSE, HZ_KLU_FULL};
+  for (int i = 0; i < 3; i++)
+    if (name && strcmp(name, hz_linsol_name(all[i])) == 0) return *out = all[i], 0;
+  return -1;
+}
 const char* hz_kind_name(hz_state_kind k) {
   static const char* names[HZ_NKIND] = {"displacement", "angle", "velocity", "angular_velocity",
                                         "multiplier"};

@@ -1,9 +1,14 @@
 /*
- * solve_cvode.c — CVODE (variable-order BDF, Newton) with KLU on the cached pattern, or dense.
+ * solve_cvode.c — CVODE (variable-order BDF, Newton) with one of three linear solvers:
  *
- * CVODE zeroes the sparse matrix before each Jacobian call, index arrays included, so the
- * callback copies the cached colptr/rowval every time; the pattern itself never changes, so KLU
- * analyses it once and afterwards only refactors.
+ *   klu       the default: KLU on the half-size system of the velocities (linsol_reduced.c);
+ *             the linear-system function only keeps J and gamma for it
+ *   klu-full  KLU on the whole Newton matrix I - gamma J, which the linear-system function
+ *             writes on the cached pattern itself
+ *   dense     SUNDIALS' dense LU, with the analytic Jacobian or SUNDIALS' difference quotients
+ *
+ * In all three the Jacobian is evaluated only when CVODE asks (jok false); the pattern never
+ * changes, so KLU analyses it once and afterwards only refactors.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -47,6 +52,22 @@ static int linsys_sparse(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix A, su
   const double* j = u->vals;
   for (int s = 0; s < m->nnz; s++) a[s] = -gamma * j[s];
   for (int i = 0; i < m->nstate; i++) a[m->diag_slot[i]] += 1.0;
+  return 0;
+}
+
+/* The reduced KLU solver's half of the linear system: it needs only J (kept in u->vals, and
+ * re-evaluated when CVODE asks) and gamma; it builds and factors its own matrix. */
+static int linsys_reduced(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix A, sunbooleantype jok,
+                          sunbooleantype* jcur, sunrealtype gamma, void* ud, N_Vector t1,
+                          N_Vector t2, N_Vector t3) {
+  (void)fy, (void)A, (void)t1, (void)t2, (void)t3;
+  cv_user* u = ud;
+  if (!jok) {
+    if (hz_jacobian(u->m, u->d, t, N_VGetArrayPointer(y), u->vals)) return -1;
+    u->jac_evals++;
+  }
+  *jcur = !jok;
+  u->gamma = gamma;
   return 0;
 }
 
@@ -136,11 +157,19 @@ int hz_run_cvode(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler*
     goto done;
   }
   HZ_SILENCE_CVODE(mem, ctx);
-  if (hz_sun_linsol(m, o, y, ctx, &A, &LS) || CVodeSetLinearSolver(mem, LS, A)) {
+  if (o->linsol == HZ_KLU) {
+    /* the reduced system: CVODE wants a matrix for a direct solver, and never looks into it */
+    A = SUNSparseMatrix(1, 1, 1, CSC_MAT, ctx);
+    LS = A ? hz_sun_reduced_klu(m, &u, ctx) : NULL;
+  } else if (hz_sun_linsol(m, o, y, ctx, &A, &LS)) {
+    LS = NULL;
+  }
+  if (!LS || CVodeSetLinearSolver(mem, LS, A)) {
     rc = hzu_error(err, HZ_ERR_SOLVER, "CVODE linear solver set-up failed");
     goto done;
   }
-  if (o->linsol == HZ_KLU) CVodeSetLinSysFn(mem, linsys_sparse);
+  if (o->linsol == HZ_KLU) CVodeSetLinSysFn(mem, linsys_reduced);
+  else if (o->linsol == HZ_KLU_FULL) CVodeSetLinSysFn(mem, linsys_sparse);
   else if (!o->fd_jacobian) CVodeSetJacFn(mem, jac_dense);
 
   cvode_step stp = {mem, y, ele, w, &u};

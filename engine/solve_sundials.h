@@ -23,6 +23,7 @@ typedef struct hz_sun_user {
   long nst_seen; /* steps already reported */
   long jac_evals;   /* counted by the CVODE linear-system function (CVODE does not) */
   int pattern_set;  /* the sparse Newton matrix has its index arrays */
+  double gamma;     /* of the latest Newton matrix (the reduced KLU solver factors with it) */
 } hz_sun_user;
 
 /* The error weights of hz_error_weights, as a CVEwtFn / IDAEwtFn / ARKEwtFn.  SUNDIALS calls it
@@ -31,6 +32,10 @@ int hz_sun_ewt(N_Vector y, N_Vector w, void* user);
 /* Faster kernels for the vector operations that dominate a step on a small state
  * (engine/nvector_small.c); call on the template vector before the integrator clones it. */
 void hz_sun_small_vector_ops(N_Vector v);
+/* CVODE's Newton systems solved on the half-size velocity system with KLU
+ * (engine/linsol_reduced.c): J from u->vals, gamma from u->gamma; NULL with constraints or
+ * out of memory. */
+SUNLinearSolver hz_sun_reduced_klu(const hz_model* m, const hz_sun_user* u, SUNContext ctx);
 /* A sparse Jacobian's index arrays from the cached pattern (SUNDIALS zeroes them each time). */
 void hz_sun_pattern(const hz_model* m, SUNMatrix J);
 /* The pattern's values scattered into a dense matrix. */

@@ -12,6 +12,7 @@
 
 #include <yaml.h>
 
+#include "hertz_io.h"
 #include "hertz_sweep.h"
 #include "internal.h"
 #include "run_file.h"
@@ -256,8 +257,9 @@ static int parse_root(parse* p, yaml_node_t* root, hz_sweep* s) {
     v = hz_yaml_get(&p->doc, n, "linsol");
     if (v) {
       const char* sv = scalar(v);
-      if (!sv || (strcmp(sv, "klu") && strcmp(sv, "dense"))) return fail_at(p, v, "sim.linsol must be klu or dense");
-      s->linsol = strcmp(sv, "dense") == 0 ? HZ_DENSE : HZ_KLU;
+      hz_linsol ls;
+      if (hz_linsol_parse(sv, &ls)) return fail_at(p, v, "sim.linsol must be klu, dense or klu-full");
+      s->linsol = ls;
     }
     v = hz_yaml_get(&p->doc, n, "channels");
     if (v) {

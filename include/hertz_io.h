@@ -47,6 +47,8 @@ int hz_h5_write(const char* path, int nchan, const char* const* names, const cha
 
 const char* hz_solver_name(hz_solver s);
 const char* hz_linsol_name(hz_linsol s);
+/* "klu", "dense" or "klu-full"; 0, or -1 for another word. */
+int hz_linsol_parse(const char* name, hz_linsol* out);
 const char* hz_kind_name(hz_state_kind k);
 
 #ifdef __cplusplus
