@@ -385,20 +385,27 @@ static int cmd_params(int argc, char** argv) {
 /* ---- hertz check -------------------------------------------------------------------------- */
 
 static const char* CHECK_HELP =
-    "usage: hertz check MODEL.lua [--set NAME=VALUE]... [--tol T]\n"
+    "usage: hertz check MODEL.lua [--set NAME=VALUE]... [--tol T] [--at S]\n"
     "\n"
     "Compiles the model and prints its DOF, state and element counts, the Jacobian's nonzeros,\n"
     "and the worst relative difference between the analytic and a central finite-difference\n"
-    "Jacobian at the initial state.  Fails when that difference exceeds --tol (default 1e-4) or\n"
-    "when a finite-difference entry lies outside the declared sparsity pattern.\n";
+    "Jacobian at the initial state, or with --at S at the state the model reaches after S\n"
+    "seconds (contacts loaded, shafts turned).  Fails when that difference exceeds --tol\n"
+    "(default 1e-4) or when a finite-difference entry lies outside the declared pattern.\n";
 
 static int cmd_check(int argc, char** argv) {
   hz_cli_model cm;
   memset(&cm, 0, sizeof cm);
-  double tol = 1e-4;
+  double tol = 1e-4, at = 0.0;
   for (int i = 2; i < argc; i++) {
     if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0)
       return fputs(CHECK_HELP, stdout), 0;
+    if (strcmp(argv[i], "--at") == 0) {
+      if (i + 1 >= argc) return hz_cli_usage_error("check", "--at needs a time in s%s", "");
+      if (hz_cli_number("check", "--at", argv[++i], &at)) return 1;
+      if (!(at >= 0)) return hz_cli_usage_error("check", "--at must be >= 0, got %s", argv[i]);
+      continue;
+    }
     int r = hz_cli_model_flag(&cm, "check", argc, argv, &i);
     if (r < 0) return 1;
     if (r) continue;
@@ -428,9 +435,25 @@ static int cmd_check(int argc, char** argv) {
          100.0 * m->nnz / ((double)m->nstate * m->nstate));
   double* y = calloc((size_t)m->nstate, sizeof *y);
   hz_jac_report rep;
-  hz_initial_state(m, y);
-  if (!y || hz_consistent_multipliers(m, cm.data, 0.0, y, &err) ||
-      hz_jac_check(m, cm.data, 0.0, y, &rep)) {
+  if (y) hz_initial_state(m, y);
+  if (y && at > 0) { /* integrate to the requested time with the default solver; one sample */
+    hz_options o;
+    hz_options_default(&o, m);
+    /* the run ends at settle + t_end: settle to `at`, then one sample 1 us later */
+    o.settle = at, o.fs = 1e6, o.t_end = 1.0 / o.fs;
+    if (m->ncon) o.solver = HZ_IDA;
+    if (hz_run(m, cm.data, &o, NULL, NULL, &err)) {
+      free(y);
+      rc = hz_cli_fail(&err);
+      hz_cli_unload(&cm);
+      return rc;
+    }
+    memcpy(y, hz_data_state(cm.data), (size_t)m->nstate * sizeof *y);
+    at = o.settle + o.t_end;
+    printf("state       after %.9g s (%ld steps)\n", at, hz_data_stats(cm.data)->steps);
+  }
+  if (!y || hz_consistent_multipliers(m, cm.data, at, y, &err) ||
+      hz_jac_check(m, cm.data, at, y, &rep)) {
     free(y);
     if (!err.code) snprintf(err.msg, sizeof err.msg, "the Jacobian check could not evaluate the model at t = 0"), err.code = HZ_ERR_INPUT;
     rc = hz_cli_fail(&err);

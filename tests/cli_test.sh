@@ -146,4 +146,21 @@ n=$(($(wc -l <"$work/fail.csv") - 1))
 if [ ! -e "$work/out.csv" ] && [ "$n" -ge 2 ]; then ok "failed run: no data, $n steps in its log"; else bad "failed run: data $(ls "$work"/out.csv 2>&1), $n logged"; fi
 expect_error "unwritable --step-log" 1 "--step-log $work/no/such/dir/steps.csv: cannot write" -- run "$M" $O --step-log "$work/no/such/dir/steps.csv"
 
+# the generated scaling model passes the Jacobian check at several sizes, at a state reached by
+# integrating (bearings loaded, shafts turned), and the check can fail: at --tol 1e-12 it does
+CH=$SRC/bench/models/shaft_chain.lua
+for n in 2 8 30 300; do
+  "$HERTZ" check "$CH" --set nodes=$n --at 0.005 >"$work/chk" 2>&1
+  rc=$?
+  dofs=$(awk '/^DOFs/ {print $2}' "$work/chk")
+  worst=$(sed -n 's/^fd check    worst relative difference \([0-9.e+-]*\).*/\1/p' "$work/chk")
+  if [ $rc -eq 0 ] && grep -q "^pattern     complete" "$work/chk" && grep -qE "^state       after 0.005001 s \([1-9][0-9]* steps\)" "$work/chk"; then
+    ok "shaft_chain nodes=$n ($dofs DOF): FD Jacobian check after 5 ms, worst $worst, pattern complete"
+  else bad "shaft_chain nodes=$n check: rc $rc, $(tr '\n' ' ' <"$work/chk")"; fi
+done
+"$HERTZ" check "$CH" --set nodes=8 --at 0.005 --tol 1e-12 >/dev/null 2>"$work/err"
+rc=$?
+if [ $rc -ne 0 ] && grep -q "analytic and finite-difference Jacobians differ by" "$work/err"; then ok "check fails at --tol 1e-12 (exit $rc)"
+else bad "check at --tol 1e-12: rc $rc, $(cat "$work/err")"; fi
+
 finish
