@@ -32,21 +32,21 @@
 #include "solve_sundials.h"
 
 typedef struct reduced {
-  int nd;          /* DOFs: the size of S */
-  int nnz;         /* nonzeros of S */
-  int* sp;         /* (nd + 1) S column pointers */
-  int* si;         /* (nnz) S row indices */
-  double* sx;      /* (nnz) S values */
-  int* sdiag;      /* (nd) S slot of (i, i) */
+  int nd;     /* DOFs: the size of S */
+  int nnz;    /* nonzeros of S */
+  int* sp;    /* (nd + 1) S column pointers */
+  int* si;    /* (nnz) S row indices */
+  double* sx; /* (nnz) S values */
+  int* sdiag; /* (nd) S slot of (i, i) */
   /* the v rows of J, each with its S slot: nq entries of Aq first, then those of Av */
   int nq, nv;
-  int* jslot;      /* (nq + nv) slot in J's pattern */
-  int* sslot;      /* (nq + nv) slot in S */
-  int* aq_row;     /* (nq) row of the Aq entry (a DOF) */
-  int* aq_col;     /* (nq) column of the Aq entry (a DOF) */
-  double* w;       /* (nd) right-hand side / solution of the reduced system */
+  int* jslot;           /* (nq + nv) slot in J's pattern */
+  int* sslot;           /* (nq + nv) slot in S */
+  int* aq_row;          /* (nq) row of the Aq entry (a DOF) */
+  int* aq_col;          /* (nq) column of the Aq entry (a DOF) */
+  double* w;            /* (nd) right-hand side / solution of the reduced system */
   const hz_sun_user* u; /* J values (u->vals) and gamma (u->gamma) */
-  double gamma;    /* gamma of the current factorization */
+  double gamma;         /* gamma of the current factorization */
   klu_symbolic* sym;
   klu_numeric* num;
   klu_common common;

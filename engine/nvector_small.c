@@ -56,7 +56,8 @@ static void scale(sunrealtype c, N_Vector x, N_Vector z) {
   const sunindextype n = NV_LENGTH_S(x);
   const sunrealtype* xd = NV_DATA_S(x);
   sunrealtype* zd = NV_DATA_S(z);
-  for (sunindextype i = 0; i < n; i++) zd[i] = c * xd[i]; /* c = 1, -1: exact, as SUNDIALS' copy and negation */
+  for (sunindextype i = 0; i < n; i++)
+    zd[i] = c * xd[i]; /* c = 1, -1: exact, as SUNDIALS' copy and negation */
 }
 
 static void constant(sunrealtype c, N_Vector z) {

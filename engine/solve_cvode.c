@@ -128,8 +128,7 @@ static void failure(void* self, double* t, const double** ele, const double** w)
   *w = N_VGetArrayPointer(c->w);
 }
 
-int hz_run_cvode(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler* s,
-                 hz_error* err) {
+int hz_run_cvode(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler* s, hz_error* err) {
   SUNContext ctx = NULL;
   N_Vector y = NULL, ele = NULL, w = NULL;
   SUNMatrix A = NULL;
@@ -168,9 +167,12 @@ int hz_run_cvode(const hz_model* m, hz_data* d, const hz_options* o, hz_sampler*
     rc = hzu_error(err, HZ_ERR_SOLVER, "CVODE linear solver set-up failed");
     goto done;
   }
-  if (o->linsol == HZ_KLU) CVodeSetLinSysFn(mem, linsys_reduced);
-  else if (o->linsol == HZ_KLU_FULL) CVodeSetLinSysFn(mem, linsys_sparse);
-  else if (!o->fd_jacobian) CVodeSetJacFn(mem, jac_dense);
+  if (o->linsol == HZ_KLU)
+    CVodeSetLinSysFn(mem, linsys_reduced);
+  else if (o->linsol == HZ_KLU_FULL)
+    CVodeSetLinSysFn(mem, linsys_sparse);
+  else if (!o->fd_jacobian)
+    CVodeSetJacFn(mem, jac_dense);
 
   cvode_step stp = {mem, y, ele, w, &u};
   hz_stepper st = {"CVODE", &stp, advance, state, stats, failure};

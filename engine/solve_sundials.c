@@ -39,8 +39,8 @@ void hz_sun_dense(const hz_model* m, const double* vals, SUNMatrix J) {
   }
 }
 
-int hz_sun_linsol(const hz_model* m, const hz_options* o, N_Vector y, SUNContext ctx,
-                  SUNMatrix* A, SUNLinearSolver* LS) {
+int hz_sun_linsol(const hz_model* m, const hz_options* o, N_Vector y, SUNContext ctx, SUNMatrix* A,
+                  SUNLinearSolver* LS) {
   int n = m->nstate;
   if (o->linsol == HZ_KLU || o->linsol == HZ_KLU_FULL) {
     *A = SUNSparseMatrix(n, n, m->nnz, CSC_MAT, ctx);

@@ -20,10 +20,10 @@ typedef struct hz_sun_user {
   /* the step hook (o->on_step): the integrator's memory and how to ask it about its last step */
   void* mem;
   void (*last_step)(void* mem, long* nst, double* t, double* h, int* order, long* netf);
-  long nst_seen; /* steps already reported */
-  long jac_evals;   /* counted by the CVODE linear-system function (CVODE does not) */
-  int pattern_set;  /* the sparse Newton matrix has its index arrays */
-  double gamma;     /* of the latest Newton matrix (the reduced KLU solver factors with it) */
+  long nst_seen;   /* steps already reported */
+  long jac_evals;  /* counted by the CVODE linear-system function (CVODE does not) */
+  int pattern_set; /* the sparse Newton matrix has its index arrays */
+  double gamma;    /* of the latest Newton matrix (the reduced KLU solver factors with it) */
 } hz_sun_user;
 
 /* The error weights of hz_error_weights, as a CVEwtFn / IDAEwtFn / ARKEwtFn.  SUNDIALS calls it
@@ -41,7 +41,7 @@ void hz_sun_pattern(const hz_model* m, SUNMatrix J);
 /* The pattern's values scattered into a dense matrix. */
 void hz_sun_dense(const hz_model* m, const double* vals, SUNMatrix J);
 /* KLU on the cached pattern, or dense LU; 0 or non-zero. */
-int hz_sun_linsol(const hz_model* m, const hz_options* o, N_Vector y, SUNContext ctx,
-                  SUNMatrix* A, SUNLinearSolver* LS);
+int hz_sun_linsol(const hz_model* m, const hz_options* o, N_Vector y, SUNContext ctx, SUNMatrix* A,
+                  SUNLinearSolver* LS);
 
 #endif

@@ -89,10 +89,14 @@ static void check_model(const char* path, const hz_override* sets, int nset, con
     }
   }
   CHECK(failures == 0, "%s: %d setups, solves or in-place solves failed", what, failures);
-  CHECK(worse == 0, "%s: %d of %d systems solved less accurately than full KLU (> 10x)", what, worse, cases);
-  CHECK(worst_small < 1e-11, "%s: relative residual %.3g at gamma <= 1e-4 (want < 1e-11)", what, worst_small);
-  printf("  --  %s: %d states through %d DOFs; residual <= %.2g for gamma <= 1e-4, at most %.2gx "
-         "full KLU's over %d systems\n", what, n, m->ndof, worst_small, worst_ratio, cases);
+  CHECK(worse == 0, "%s: %d of %d systems solved less accurately than full KLU (> 10x)", what,
+        worse, cases);
+  CHECK(worst_small < 1e-11, "%s: relative residual %.3g at gamma <= 1e-4 (want < 1e-11)", what,
+        worst_small);
+  printf(
+      "  --  %s: %d states through %d DOFs; residual <= %.2g for gamma <= 1e-4, at most %.2gx "
+      "full KLU's over %d systems\n",
+      what, n, m->ndof, worst_small, worst_ratio, cases);
   SUNLinSolFree(LS), SUNLinSolFree(full);
   SUNMatDestroy(A);
   N_VDestroy(b), N_VDestroy(x);

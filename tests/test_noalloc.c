@@ -97,8 +97,11 @@ int main(void) {
     if (i % 100 == 0) hz_channels(m, d, t, y, out);
   }
   long during = allocations - before;
-  CHECK(during == 0, "%ld allocations in 10,000 right-hand sides, 1,000 Jacobians and 100 samples", during);
-  printf("  --  gearbox: %ld allocations in 10,000 RHS, 2,000 Jacobian and 100 channel evaluations\n", during);
+  CHECK(during == 0, "%ld allocations in 10,000 right-hand sides, 1,000 Jacobians and 100 samples",
+        during);
+  printf(
+      "  --  gearbox: %ld allocations in 10,000 RHS, 2,000 Jacobian and 100 channel evaluations\n",
+      during);
   /* whole integrator steps: after the first 20 (set-up, the first factorization), none of the
    * integrators allocates — SUNDIALS, KLU's refactorizations, the engine, the output */
   const char* names[] = {"CVODE + KLU", "CVODE + dense", "IDA + KLU", "ARKODE ERK"};
@@ -112,15 +115,17 @@ int main(void) {
     o.on_step = on_step, o.on_step_user = &c;
     int rc = hz_run(m, d, &o, NULL, NULL, &err);
     CHECK(rc == 0, "%s: %s", names[k], err.msg);
-    CHECK(c.steps > 1000 && c.latest - c.at_20 == 0, "%s: %ld allocations in steps 20 to %ld", names[k],
-          c.latest - c.at_20, c.steps);
-    printf("  --  %s: %ld allocations in steps 20 to %ld of the faulted gearbox\n", names[k], c.latest - c.at_20, c.steps);
+    CHECK(c.steps > 1000 && c.latest - c.at_20 == 0, "%s: %ld allocations in steps 20 to %ld",
+          names[k], c.latest - c.at_20, c.steps);
+    printf("  --  %s: %ld allocations in steps 20 to %ld of the faulted gearbox\n", names[k],
+           c.latest - c.at_20, c.steps);
   }
   printf("  --  counted: %s\n", COUNTED);
   /* the counter works: compiling a model allocates */
   before = allocations;
   hz_model* m2 = hzt_model("models/examples/two_mass.lua", NULL, 0);
-  CHECK(allocations - before > 10, "the allocation counter saw %ld allocations while compiling", allocations - before);
+  CHECK(allocations - before > 10, "the allocation counter saw %ld allocations while compiling",
+        allocations - before);
   hz_model_free(m2);
 #if !defined(__SANITIZE_ADDRESS__)
   /* ... and it sees inside the shared libraries: a SUNDIALS vector is allocated by libsundials */
@@ -128,7 +133,8 @@ int main(void) {
   HZ_SUNCONTEXT_CREATE(&ctx);
   before = allocations;
   N_Vector v = N_VNew_Serial(48, ctx);
-  CHECK(allocations - before >= 2, "the counter saw %ld allocations in N_VNew_Serial (want >= 2)", allocations - before);
+  CHECK(allocations - before >= 2, "the counter saw %ld allocations in N_VNew_Serial (want >= 2)",
+        allocations - before);
   N_VDestroy(v);
   SUNContext_Free(&ctx);
 #endif

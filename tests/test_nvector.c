@@ -39,7 +39,7 @@ int main(void) {
         fill(rx, 1.1), fill(ry, 2.3), fill(rz, 0.7);
         N_Vector tz = alias == 1 ? fx : alias == 2 ? fy : fz;
         N_Vector sz = alias == 1 ? rx : alias == 2 ? ry : rz;
-        N_VLinearSum(a, fx, b, fy, tz);  /* through the overridden table */
+        N_VLinearSum(a, fx, b, fy, tz);        /* through the overridden table */
         N_VLinearSum_Serial(a, rx, b, ry, sz); /* SUNDIALS' kernel */
         cases++;
         if (memcmp(NV_DATA_S(tz), NV_DATA_S(sz), N * sizeof(double))) {
@@ -47,7 +47,8 @@ int main(void) {
           printf("  linear sum a=%g b=%g alias=%d differs\n", a, b, alias);
         }
       }
-  CHECK(mismatches == 0, "linear sum: %d of %d cases differ from SUNDIALS bit for bit", mismatches, cases);
+  CHECK(mismatches == 0, "linear sum: %d of %d cases differ from SUNDIALS bit for bit", mismatches,
+        cases);
 
   int scale_bad = 0;
   for (size_t ic = 0; ic < sizeof coef / sizeof *coef; ic++)
@@ -60,7 +61,8 @@ int main(void) {
     }
   CHECK(scale_bad == 0, "scale: %d cases differ from SUNDIALS", scale_bad);
   N_VConst(0.125, fz), N_VConst_Serial(0.125, rz);
-  CHECK(memcmp(NV_DATA_S(fz), NV_DATA_S(rz), N * sizeof(double)) == 0, "const differs from SUNDIALS");
+  CHECK(memcmp(NV_DATA_S(fz), NV_DATA_S(rz), N * sizeof(double)) == 0,
+        "const differs from SUNDIALS");
 
   /* the norm: a different summation order, so equal to rounding only */
   fill(fx, 0.9), fill(fy, 3.1), fill(rx, 0.9), fill(ry, 3.1);
