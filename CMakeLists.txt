@@ -7,6 +7,9 @@ set(CMAKE_C_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
+# -O3 rather than CMake's -O2: the integration runs ~9 % faster and its output is bit-identical
+# (no -ffast-math, and ISO C11 does not contract a*b + c into a fused multiply-add)
+string(REPLACE "-O2" "-O3" CMAKE_C_FLAGS_RELWITHDEBINFO "${CMAKE_C_FLAGS_RELWITHDEBINFO}")
 
 option(HERTZ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 add_compile_options(-Wall -Wextra -Wshadow -Wno-unused-parameter)
@@ -41,8 +44,8 @@ file(GLOB HERTZ_ENGINE_SOURCES CONFIGURE_DEPENDS engine/*.c)
 list(FILTER HERTZ_ENGINE_SOURCES EXCLUDE REGEX ".*/cli[^/]*\\.c$")
 file(GLOB HERTZ_ELEMENT_SOURCES CONFIGURE_DEPENDS elements/*.c)
 add_library(hertz_core STATIC ${HERTZ_ENGINE_SOURCES} ${HERTZ_ELEMENT_SOURCES})
-# the small-vector kernels run ~40 times a step: let the compiler vectorize them (with aliasing
-# checks, which -O2's cheap cost model refuses); no -ffast-math, so the arithmetic is unchanged
+# the small-vector kernels run ~40 times a step: -O3 in every build type, so that the compiler
+# vectorizes them (with aliasing checks, which -O2's cheap cost model refuses)
 set_source_files_properties(engine/nvector_small.c PROPERTIES COMPILE_OPTIONS "-O3")
 set_target_properties(hertz_core PROPERTIES POSITION_INDEPENDENT_CODE ON OUTPUT_NAME hertz)
 target_include_directories(hertz_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -200,7 +200,7 @@ int hz_cmd_compare(int argc, char** argv) {
     for (int h = 1; h <= 3; h++) {
       double a = hz_spectrum_peak(&eh, h * fr[k].hz, 1, NULL), b = hz_spectrum_peak(&ef, h * fr[k].hz, 1, NULL);
       char label[160];
-      snprintf(label, sizeof label, "  %s.%s x%d (%.2f Hz)", fr[k].elem, fr[k].key, h, h * fr[k].hz);
+      snprintf(label, sizeof label, "  %.80s.%.40s x%d (%.2f Hz)", fr[k].elem, fr[k].key, h, h * fr[k].hz);
       printf("%-28s %14.5g %14.5g %10.3g\n", label, a, b, a > 0 ? b / a : 0);
     }
   }

@@ -132,7 +132,7 @@ int hz_cmd_plot(int argc, char** argv) {
     snprintf(path, sizeof path, "%s/trend.dat", dir);
     FILE* d = fopen(path, "w");
     for (int k = 0; k < nf && !rc; k++) {
-      double *t, *x, pv = NAN;
+      double *t = NULL, *x = NULL, pv = NAN;
       long n;
       if ((rc = load_channel(files[k], chan, &t, &x, &n))) break;
       mark mk[64];
@@ -167,7 +167,7 @@ int hz_cmd_plot(int argc, char** argv) {
     int nm = hz_sidecar_freqs(files[0], mk, 64, NULL, NULL);
     char plots[3][4096] = {"", "", ""};
     for (int k = 0; k < nf && !rc; k++) {
-      double *t, *x;
+      double *t = NULL, *x = NULL;
       long n;
       if ((rc = load_channel(files[k], chan, &t, &x, &n))) break;
       double fs = 1.0 / (t[1] - t[0]);

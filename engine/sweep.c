@@ -203,7 +203,7 @@ static int parse_root(parse* p, yaml_node_t* root, hz_sweep* s) {
   static const char* keys[] = {"model", "set", "sim", "axes", "seed", "noise", "sensor_band", "labels", NULL};
   if (!root) return hzu_error(p->err, HZ_ERR_INPUT, "%s: empty sweep file", p->path);
   if (check_keys(p, root, "the sweep file", keys)) return 1;
-  double x;
+  double x = 0.0;
   yaml_node_t* n = hz_yaml_get(&p->doc, root, "seed");
   if (n) {
     if (number(p, n, "seed", &x)) return 1;
