@@ -230,5 +230,3 @@ SUNLinearSolver hz_sun_reduced_klu(const hz_model* m, const hz_sun_user* u, SUNC
   LS->content = r;
   return LS;
 }
-
-int hz_sun_reduced_nnz(SUNLinearSolver LS) { return content(LS)->nnz; }

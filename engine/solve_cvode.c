@@ -29,6 +29,15 @@ static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* ud) {
   return hz_rhs(u->m, u->d, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)) ? -1 : 0;
 }
 
+/* J in u->vals, re-evaluated only when CVODE asks (jok false); both linear-system functions */
+static int keep_jacobian(cv_user* u, sunrealtype t, N_Vector y, sunbooleantype jok,
+                         sunbooleantype* jcur) {
+  *jcur = !jok;
+  if (jok) return 0;
+  u->jac_evals++;
+  return hz_jacobian(u->m, u->d, t, N_VGetArrayPointer(y), u->vals) ? -1 : 0;
+}
+
 /* The Newton matrix I - gamma J on the cached pattern, in place of CVODE's own assembly (which
  * zeroes the matrix, calls the Jacobian, copies it aside, copies it back and adds the identity
  * with a search for the diagonal): J is kept in u->vals and re-evaluated only when CVODE asks
@@ -39,11 +48,7 @@ static int linsys_sparse(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix A, su
   (void)fy, (void)t1, (void)t2, (void)t3;
   cv_user* u = ud;
   const hz_model* m = u->m;
-  if (!jok) {
-    if (hz_jacobian(m, u->d, t, N_VGetArrayPointer(y), u->vals)) return -1;
-    u->jac_evals++;
-  }
-  *jcur = !jok;
+  if (keep_jacobian(u, t, y, jok, jcur)) return -1;
   if (!u->pattern_set) { /* SUNDIALS leaves A's index arrays alone on this path */
     hz_sun_pattern(m, A);
     u->pattern_set = 1;
@@ -62,11 +67,7 @@ static int linsys_reduced(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix A, s
                           N_Vector t2, N_Vector t3) {
   (void)fy, (void)A, (void)t1, (void)t2, (void)t3;
   cv_user* u = ud;
-  if (!jok) {
-    if (hz_jacobian(u->m, u->d, t, N_VGetArrayPointer(y), u->vals)) return -1;
-    u->jac_evals++;
-  }
-  *jcur = !jok;
+  if (keep_jacobian(u, t, y, jok, jcur)) return -1;
   u->gamma = gamma;
   return 0;
 }
