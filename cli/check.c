@@ -16,6 +16,12 @@ static const char* CHECK_HELP =
     "seconds (contacts loaded, shafts turned).  Fails when that difference exceeds --tol\n"
     "(default 1e-4) or when a finite-difference entry lies outside the declared pattern.\n";
 
+static void print_share(void* user, int e, double analytic, double fd) {
+  const hz_model* m = user;
+  printf("  element   '%s' (%s, %s): analytic %.6g, finite difference %.6g\n", m->elem_name[e],
+         m->elem_type[e]->name, m->elem_src[e], analytic, fd);
+}
+
 int hz_cmd_check(int argc, char** argv) {
   hz_cli_model cm;
   memset(&cm, 0, sizeof cm);
@@ -87,11 +93,11 @@ int hz_cmd_check(int argc, char** argv) {
     hz_cli_unload(&cm);
     return rc;
   }
-  free(y);
   char rn[128], cn[128];
   if (rep.worst_row >= 0)
-    printf("fd check    worst relative difference %.3g at d %s / d %s\n", rep.worst_rel,
-           hz_state_name(m, rep.worst_row, rn, sizeof rn), hz_state_name(m, rep.worst_col, cn, sizeof cn));
+    printf("fd check    worst relative difference %.3g at d %s / d %s (analytic %.6g, finite "
+           "difference %.6g)\n", rep.worst_rel, hz_state_name(m, rep.worst_row, rn, sizeof rn),
+           hz_state_name(m, rep.worst_col, cn, sizeof cn), rep.worst_analytic, rep.worst_fd);
   else
     printf("fd check    worst relative difference 0\n");
   if (rep.missing) {
@@ -104,10 +110,13 @@ int hz_cmd_check(int argc, char** argv) {
     printf("pattern     complete\n");
   }
   if (rep.worst_rel > tol) {
+    /* name the elements behind the worst entry, each with its share */
+    hz_jac_blame(m, cm.data, at, y, rep.worst_row, rep.worst_col, print_share, (void*)m);
     fprintf(stderr, "hertz: error: analytic and finite-difference Jacobians differ by %.3g (> %g)\n",
             rep.worst_rel, tol);
     rc = 1;
   }
+  free(y);
   hz_cli_unload(&cm);
   return rc;
 }

@@ -364,8 +364,16 @@ typedef struct hz_jac_report {
   int missing_row, missing_col;
   double missing_value;
   int groups;         /* column groups perturbed together (Curtis–Powell–Reid colouring) */
+  double worst_analytic, worst_fd; /* the two values at the worst entry */
 } hz_jac_report;
 int hz_jac_check(const hz_model* m, hz_data* d, double t, const double* y, hz_jac_report* rep);
+/* Which elements make up one entry (row: a velocity state, col: a displacement or velocity
+ * state) of that comparison: fn is called once per element that forces row's DOF and reads
+ * col's, with its share of the analytic entry and of the central finite difference.  Elements
+ * with states or constraints are left out.  Returns the number reported, -1 out of memory. */
+typedef void (*hz_jac_blame_fn)(void* user, int elem, double analytic, double fd);
+int hz_jac_blame(const hz_model* m, hz_data* d, double t, const double* y, int row, int col,
+                 hz_jac_blame_fn fn, void* user);
 /* "v[pinion.x]" / "q[...]" / "z[filter.y]" / "lambda[element]" for state index i;
  * buf >= 96 bytes. */
 const char* hz_state_name(const hz_model* m, int i, char* buf, int n);

@@ -192,4 +192,21 @@ if grep -q "gear_mesh 6 roller_bearing 3 pin 3" <<<"$out" && grep -q "^pattern  
   ok "planetary: roller planet bearings (outer race turning with the planet), pattern complete"
 else bad "planetary rollers: $(grep -E 'elements|fd check|pattern' <<<"$out")"; fi
 
+# the carried meshes' Jacobian passes the check at the start (the ring meshes exactly at their
+# contact edge: one-sided differences) and after 3 ms, with ball and roller planet bearings; a
+# failing check names the elements behind the worst entry, each with its share
+for bt in ball roller; do
+  for at in 0 0.003; do
+    out=$("$HERTZ" check "$SRC/models/planetary.lua" --set bearing_type=$bt --at $at 2>&1); rc=$?
+    worst=$(sed -n 's/^fd check    worst relative difference \([0-9.e+-]*\).*/\1/p' <<<"$out")
+    if [ $rc -eq 0 ] && /usr/bin/python3 -c "import sys; sys.exit(0 if float('$worst') < 1e-4 else 1)"; then
+      ok "planetary ($bt bearings) Jacobian check at t = $at s: worst $worst"
+    else bad "planetary ($bt) check at $at: rc $rc, $(grep -E 'fd check|element ' <<<"$out" | tr '\n' ' ')"; fi
+  done
+done
+out=$("$HERTZ" check "$SRC/models/planetary.lua" --at 0.003 --tol 1e-9 2>&1); rc=$?
+if [ $rc -ne 0 ] && grep -qE "^  element   '[a-z_0-9]+' \([a-z_]+, [^ ]*models/planetary.lua:[0-9]+\): analytic [-0-9.e+]+, finite difference" <<<"$out"; then
+  ok "a failing check names the elements of the worst entry"
+else bad "check blame: rc $rc, $(tr '\n' ' ' <<<"$out")"; fi
+
 finish

@@ -33,6 +33,8 @@ elements/ball_bearing.c@s/"BPFO", 0\.5 \* s->nb/"BPFO", 0.52 * s->nb/@test_ball_
 elements/ball_bearing.c@s/"BSF", s->dm \* fr \/ \(2 \* s->db\)/"BSF", s->dm * fr \/ s->db/@test_ball_bearing|test_metadata@BSF frequency
 elements/gear_mesh.c@s/double kh = M_PI \* u->E \* weff \/ \(4/double kh = 1.1 * M_PI * u->E * weff \/ (4/@test_gear_mesh|test_metadata@Hertzian mesh stiffness +10 %
 elements/gear_mesh.c@s/"GMF", s->t\[0\]\.z \* fp/"GMF", s->t[1].z * fp/@test_gear_mesh|test_metadata@GMF with the gear's teeth
+elements/gear_mesh.c@s/H\[L_TC\]\[L_TC\] = -\(c\.lever\[0\] \* c\.n\[0\] \+ c\.lever\[1\] \* c\.n\[1\]\);/H[L_TC][L_TC] = 0;/@^cli$@carried mesh: geometric stiffness of the turning line
+elements/gear_mesh.c@s/\(bb == L_TC \? -c\.dk \* d : 0\.0\)/(bb == L_TC ? 0.0 : 0.0)/@^cli$@carried mesh: stiffness phase against the carrier angle
 elements/linear_coupling.c@s/return 0\.5 \* s->k \* d \* d;/return s->k * d * d;/@test_linear@spring energy
 elements/linear_coupling.c@s/s->c \* \(side\(ev->v, s->a\) - side\(ev->v, s->b\)\);/s->c * side(ev->v, s->a);/@test_linear@damper ignores its second end
 EOF

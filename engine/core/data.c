@@ -161,8 +161,12 @@ int hz_rhs(const hz_model* m, hz_data* d, double t, const double* y, double* ydo
   return 0;
 }
 
-void hz_assemble_jacobian(const hz_model* m, hz_data* d, double t, const double* y, double fsign,
-                          double* vals) {
+/* ADD: the sum of the contributions, or with `absolute` the sum of their magnitudes (the scale
+ * against which the Jacobian check judges an entry whose contributions cancel). */
+#define ADD(slot, x) (vals[slot] += absolute ? fabs(x) : (x))
+
+static void assemble_jacobian(const hz_model* m, hz_data* d, double t, const double* y,
+                              double fsign, int absolute, double* vals) {
   for (int i = 0; i < m->nelem; i++) {
     const hze_type* ty = m->elem_type[i];
     if (!ty->jacobian) continue;
@@ -198,8 +202,8 @@ void hz_assemble_jacobian(const hz_model* m, hz_data* d, double t, const double*
       if (!m->loc_forced[adr + a]) continue;
       double w = fsign * m->dof_invmass[m->loc_dof[adr + a]];
       for (int b = 0; b < nl; b++) {
-        vals[sq[a * nl + b]] += w * d->jq[a * nl + b];
-        vals[sv[a * nl + b]] += w * d->jv[a * nl + b];
+        ADD(sq[a * nl + b], w * d->jq[a * nl + b]);
+        ADD(sv[a * nl + b], w * d->jv[a * nl + b]);
       }
     }
     sq += nl * nl;
@@ -207,30 +211,43 @@ void hz_assemble_jacobian(const hz_model* m, hz_data* d, double t, const double*
       for (int a = 0; a < nl; a++) {
         int slot = sq[k * nl + a];
         if (slot >= 0)
-          vals[slot] += fsign * m->dof_invmass[m->loc_dof[adr + a]] * d->jl[a * nk + k];
+          ADD(slot, fsign * m->dof_invmass[m->loc_dof[adr + a]] * d->jl[a * nk + k]);
       }
     sq += nk * nl;
     sv += nl * nl + nk * nl;
     for (int k = 0; k < nk; k++)
       for (int b = 0; b < nl; b++) {
-        vals[sq[k * nl + b]] += d->jgq[k * nl + b];
-        vals[sv[k * nl + b]] += d->jgv[k * nl + b];
+        ADD(sq[k * nl + b], d->jgq[k * nl + b]);
+        ADD(sv[k * nl + b], d->jgv[k * nl + b]);
       }
     if (!nz) continue;
     /* element states: z rows carry no mass; force rows are scaled as above */
     const int* zq = m->zslot + m->elem_zslotadr[i];
     const int *zv = zq + nz * nl, *zz = zv + nz * nl, *fz = zz + nz * nz;
     for (int t2 = 0; t2 < nz * nl; t2++) {
-      if (zq[t2] >= 0) vals[zq[t2]] += fsign * d->jzq[t2];
-      if (zv[t2] >= 0) vals[zv[t2]] += fsign * d->jzv[t2];
+      if (zq[t2] >= 0) ADD(zq[t2], fsign * d->jzq[t2]);
+      if (zv[t2] >= 0) ADD(zv[t2], fsign * d->jzv[t2]);
     }
-    for (int t2 = 0; t2 < nz * nz; t2++) vals[zz[t2]] += fsign * d->jzz[t2];
+    for (int t2 = 0; t2 < nz * nz; t2++) ADD(zz[t2], fsign * d->jzz[t2]);
     for (int a = 0; a < nl; a++) {
       double w = fsign * m->dof_invmass[m->loc_dof[adr + a]];
       for (int k = 0; k < nz; k++)
-        if (fz[a * nz + k] >= 0) vals[fz[a * nz + k]] += w * d->jfz[a * nz + k];
+        if (fz[a * nz + k] >= 0) ADD(fz[a * nz + k], w * d->jfz[a * nz + k]);
     }
   }
+}
+
+#undef ADD
+
+void hz_assemble_jacobian(const hz_model* m, hz_data* d, double t, const double* y, double fsign,
+                          double* vals) {
+  assemble_jacobian(m, d, t, y, fsign, 0, vals);
+}
+
+void hz_jacobian_magnitude(const hz_model* m, hz_data* d, double t, const double* y, double* vals) {
+  memset(vals, 0, (size_t)m->nnz * sizeof *vals);
+  for (int j = 0; j < m->ndof; j++) vals[m->qv_slot[j]] = 1.0;
+  assemble_jacobian(m, d, t, y, 1.0, 1, vals);
 }
 
 int hz_jacobian(const hz_model* m, hz_data* d, double t, const double* y, double* vals) {

@@ -201,6 +201,10 @@ int hz_assemble_forces(const hz_model* m, hz_data* d, double t, const double* y)
  * `fsign`), and constraint blocks; used by hz_jacobian and hz_residual_jacobian. */
 void hz_assemble_jacobian(const hz_model* m, hz_data* d, double t, const double* y, double fsign,
                           double* vals);
+/* The Jacobian's pattern filled with the sum of the magnitudes of each entry's element
+ * contributions (the identity of q' = v included): the scale of an entry whose contributions
+ * cancel, for the Jacobian check. */
+void hz_jacobian_magnitude(const hz_model* m, hz_data* d, double t, const double* y, double* vals);
 
 /* ---- states and tolerances (engine/core/state.c) ------------------------------------------- */
 

@@ -64,12 +64,16 @@ done:
   return rc;
 }
 
-/* The finite-difference step of column c: angles absolutely (their magnitude grows with
- * rotation); velocities larger, since forces are nearly linear in them and a larger step only
- * cuts round-off. */
+/* The finite-difference step of column c.  Displacements by a fixed fraction of their scale
+ * (0.1 nm): what the forces respond to is a deflection of microns, not the body's position, which
+ * for a planet on its carrier is of the carrier radius (a step relative to that would span the
+ * Hertzian deflections); only positions beyond 1 cm widen it, against round-off.  Angles
+ * absolutely (their magnitude grows with rotation); velocities relatively, since forces are
+ * nearly linear in them and a larger step only cuts round-off. */
 static double fd_step(const hz_model* m, const double* y0, int c) {
   hz_state_kind kind = hz_state_kind_of(m, c);
   double sc = kind == HZ_KIND_ELEMENT ? m->z_scale[c - m->zadr] : hz_atol_scale(kind);
+  if (kind == HZ_KIND_DISPLACEMENT) return fmax(1e-4 * sc, 1e-8 * fabs(y0[c]));
   int vel = kind == HZ_KIND_VELOCITY || kind == HZ_KIND_ANGULAR_VELOCITY;
   return 1e-6 * (kind == HZ_KIND_ANGLE ? sc : fmax(fabs(y0[c]), vel ? 10 * sc : sc));
 }
@@ -80,17 +84,22 @@ typedef struct check_ws {
   double t;
   const double* y0;
   const double* vals;             /* (nnz) the analytic Jacobian */
+  const double* absvals;          /* (nnz) the summed magnitudes of its element contributions */
   const double* rowmax;           /* (nstate) largest analytic entry of each row */
   const double* h;                /* (nstate) each column's step */
   double *y, *yp, *fp, *fm, *col; /* (nstate) */
+  double *mag, *fd1, *fd2;        /* (nstate) a column's scales, its differences at two steps */
   unsigned char* in;              /* (nstate) */
+  double noise; /* entries below this (1e-10 of the Jacobian's largest) are round-off */
 } check_ws;
 
-static void note_worst(hz_jac_report* rep, double rel, int r, int c) {
+static void note_worst(hz_jac_report* rep, double rel, int r, int c, double an, double fd) {
   if (rel > rep->worst_rel) {
     rep->worst_rel = rel;
     rep->worst_row = r;
     rep->worst_col = c;
+    rep->worst_analytic = an;
+    rep->worst_fd = fd;
   }
 }
 
@@ -103,41 +112,76 @@ static void note_missing(hz_jac_report* rep, int r, int c, double fd) {
   rep->missing++;
 }
 
-/* One column on its own: every row compared, the undeclared ones counted. */
+static int entry_by_elements(const hz_model* m, hz_data* d, double t, double* y, int row, int col,
+                             double* an, double* fd);
+
+/* A group's differences above this, or a row that moves though no column of the group declares
+ * it, send the group back column by column; a column's entry above it is checked element by
+ * element. */
+#define REPROBE_REL 1e-4
+
+/* The second step of a column probed on its own, as a multiple of the first.  A central
+ * difference errs by round-off at small steps (a deflection is a difference of lengths and angles
+ * much larger than the step) and by truncation at large ones; an analytic entry that is wrong
+ * differs at both, so an entry passes when either step agrees with it. */
+#define STEP_RATIO 100.0
+
+/* column c's central difference with step h into out (nstate) */
+static int column_fd(check_ws* w, int c, double h, double* out) {
+  const hz_model* m = w->m;
+  w->y[c] = w->y0[c] + h;
+  if (eval(m, w->d, w->t, w->y, w->yp, w->fp)) return -1;
+  w->y[c] = w->y0[c] - h;
+  if (eval(m, w->d, w->t, w->y, w->yp, w->fm)) return -1;
+  w->y[c] = w->y0[c];
+  for (int r = 0; r < m->nstate; r++) out[r] = (w->fp[r] - w->fm[r]) / (2 * h);
+  return 0;
+}
+
+/* The relative difference of an entry: against the larger of the two values and of the summed
+ * magnitudes of its element contributions (contributions that cancel leave a sum near zero,
+ * which the difference's round-off must not be measured against). */
+static double rel_diff(double fd, double an, double scale) {
+  double big = fmax(fmax(fabs(fd), fabs(an)), scale);
+  return big > 0 ? fabs(fd - an) / big : 0.0;
+}
+
+/* One column on its own, at two steps: every row compared, the undeclared ones counted. */
 static int probe_column(check_ws* w, int c, hz_jac_report* rep) {
   const hz_model* m = w->m;
   int n = m->nstate;
-  w->y[c] = w->y0[c] + w->h[c];
-  if (eval(m, w->d, w->t, w->y, w->yp, w->fp)) return -1;
-  w->y[c] = w->y0[c] - w->h[c];
-  if (eval(m, w->d, w->t, w->y, w->yp, w->fm)) return -1;
-  w->y[c] = w->y0[c];
+  if (column_fd(w, c, w->h[c], w->fd1) || column_fd(w, c, STEP_RATIO * w->h[c], w->fd2)) return -1;
   for (int s = m->colptr[c]; s < m->colptr[c + 1]; s++) {
     w->col[m->rowval[s]] = w->vals[s];
+    w->mag[m->rowval[s]] = w->absvals[s];
     w->in[m->rowval[s]] = 1;
   }
   for (int r = 0; r < n; r++) {
-    double fd = (w->fp[r] - w->fm[r]) / (2 * w->h[c]);
-    double an = w->col[r];
-    double big = fmax(fabs(fd), fabs(an));
-    double floor = 1e-7 * w->rowmax[r];
+    double fd = w->fd1[r], an = w->col[r];
+    double floor = fmax(1e-7 * w->rowmax[r], w->noise);
     if (!w->in[r]) {
       if (fabs(fd) > floor && fabs(fd) > 1e-9) note_missing(rep, r, c, fd);
       continue;
     }
+    double big = fmax(fmax(fabs(fd), fabs(an)), w->mag[r]);
     if (big <= floor || big < 1e-300) continue;
-    note_worst(rep, fabs(fd - an) / big, r, c);
+    double rel = rel_diff(fd, an, w->mag[r]), rel2 = rel_diff(w->fd2[r], an, w->mag[r]);
+    if (rel2 < rel) rel = rel2, fd = w->fd2[r];
+    double an_e, fd_e; /* element by element, each at the difference that suits it */
+    if (rel > REPROBE_REL && !entry_by_elements(m, w->d, w->t, w->y, r, c, &an_e, &fd_e)) {
+      double rel_e = rel_diff(fd_e, an_e, w->mag[r]);
+      if (fmax(fabs(fd_e), fabs(an_e)) <= w->noise) rel_e = 0.0;
+      if (rel_e < rel) rel = rel_e, fd = fd_e;
+    }
+    note_worst(rep, rel, r, c, an, fd);
   }
   for (int s = m->colptr[c]; s < m->colptr[c + 1]; s++) {
     w->col[m->rowval[s]] = 0.0;
+    w->mag[m->rowval[s]] = 0.0;
     w->in[m->rowval[s]] = 0;
   }
   return 0;
 }
-
-/* A group's differences above this, or a row that moves though no column of the group declares
- * it, send the group back column by column. */
-#define REPROBE_REL 1e-4
 
 int hz_jac_check(const hz_model* m, hz_data* d, double t, const double* y0, hz_jac_report* rep) {
   int n = m->nstate;
@@ -145,6 +189,10 @@ int hz_jac_check(const hz_model* m, hz_data* d, double t, const double* y0, hz_j
   rep->worst_row = rep->worst_col = rep->missing_row = rep->missing_col = -1;
   size_t nn = (size_t)(n > 0 ? n : 1);
   double* vals = calloc((size_t)(m->nnz > 0 ? m->nnz : 1), sizeof *vals);
+  double* absvals = calloc((size_t)(m->nnz > 0 ? m->nnz : 1), sizeof *absvals);
+  double* mag = calloc(nn, sizeof *mag);
+  double* fd1 = malloc(nn * sizeof *fd1);
+  double* fd2 = malloc(nn * sizeof *fd2);
   double* y = malloc(nn * sizeof *y);
   double* yp = calloc(nn, sizeof *yp);
   double* fp = malloc(nn * sizeof *fp);
@@ -158,16 +206,20 @@ int hz_jac_check(const hz_model* m, hz_data* d, double t, const double* y0, hz_j
   int* slot = malloc(nn * sizeof *slot);   /* and the CSC slot of (r, owner[r]) */
   int* members = malloc(nn * sizeof *members);
   int rc = -1;
-  if (!vals || !y || !yp || !fp || !fm || !col || !rowmax || !h || !in || !group || !owner ||
-      !slot || !members)
+  if (!vals || !absvals || !mag || !fd1 || !fd2 || !y || !yp || !fp || !fm || !col || !rowmax ||
+      !h || !in || !group || !owner || !slot || !members)
     goto done;
   memcpy(y, y0, (size_t)n * sizeof *y);
   if (m->ncon ? hz_residual_jacobian(m, d, t, y, 0.0, vals) : hz_jacobian(m, d, t, y, vals))
     goto done;
+  hz_jacobian_magnitude(m, d, t, y, absvals);
   for (int s = 0; s < m->nnz; s++)
     if (fabs(vals[s]) > rowmax[m->rowval[s]]) rowmax[m->rowval[s]] = fabs(vals[s]);
   for (int c = 0; c < n; c++) h[c] = fd_step(m, y0, c);
-  check_ws w = {m, d, t, y0, vals, rowmax, h, y, yp, fp, fm, col, in};
+  double jmax = 0.0;
+  for (int s = 0; s < m->nnz; s++) jmax = fmax(jmax, absvals[s]);
+  check_ws w = {m,  d,  t,  y0,  vals, absvals, rowmax, h,  y,
+                yp, fp, fm, col, mag,  fd1,     fd2,    in, 1e-10 * jmax};
   int ngroup = colour_columns(m, group);
   if (ngroup < 0) goto done;
   rep->groups = ngroup;
@@ -190,7 +242,7 @@ int hz_jac_check(const hz_model* m, hz_data* d, double t, const double* y0, hz_j
     gr.worst_row = gr.worst_col = -1;
     int stray = 0; /* a row that moved although no column of the group declares it */
     for (int r = 0; r < n; r++) {
-      double floor = 1e-7 * rowmax[r];
+      double floor = fmax(1e-7 * rowmax[r], w.noise);
       if (owner[r] < 0) {
         double fd = (fp[r] - fm[r]) / (2 * h[members[0]]);
         if (fp[r] != fm[r] && fabs(fd) > floor && fabs(fd) > 1e-9) stray = 1;
@@ -199,9 +251,9 @@ int hz_jac_check(const hz_model* m, hz_data* d, double t, const double* y0, hz_j
       int c = owner[r];
       double fd = (fp[r] - fm[r]) / (2 * h[c]);
       double an = vals[slot[r]];
-      double big = fmax(fabs(fd), fabs(an));
+      double big = fmax(fmax(fabs(fd), fabs(an)), absvals[slot[r]]);
       if (big <= floor || big < 1e-300) continue;
-      note_worst(&gr, fabs(fd - an) / big, r, c);
+      note_worst(&gr, rel_diff(fd, an, absvals[slot[r]]), r, c, an, fd);
     }
     for (int i = 0; i < nmem; i++)
       for (int s = m->colptr[members[i]]; s < m->colptr[members[i] + 1]; s++)
@@ -210,12 +262,16 @@ int hz_jac_check(const hz_model* m, hz_data* d, double t, const double* y0, hz_j
       for (int i = 0; i < nmem; i++)
         if (probe_column(&w, members[i], rep)) goto done;
     } else if (gr.worst_row >= 0) {
-      note_worst(rep, gr.worst_rel, gr.worst_row, gr.worst_col);
+      note_worst(rep, gr.worst_rel, gr.worst_row, gr.worst_col, gr.worst_analytic, gr.worst_fd);
     }
   }
   rc = 0;
 done:
   free(vals);
+  free(absvals);
+  free(mag);
+  free(fd1);
+  free(fd2);
   free(y);
   free(yp);
   free(fp);
@@ -229,4 +285,126 @@ done:
   free(slot);
   free(members);
   return rc;
+}
+
+/* ---- one entry, element by element ------------------------------------------------------ */
+
+/* Element i's view of state y, gathered into the data's local workspace. */
+static void gather_local(const hz_model* m, hz_data* d, int i, double t, const double* y,
+                         hze_eval* ev) {
+  int adr = m->elem_locadr[i], nl = m->elem_locnum[i], nd = m->ndof;
+  for (int a = 0; a < nl; a++) {
+    d->lq[a] = y[m->loc_dof[adr + a]];
+    d->lv[a] = y[nd + m->loc_dof[adr + a]];
+  }
+  ev->t = t;
+  ev->q = d->lq;
+  ev->v = d->lv;
+  ev->lambda = m->elem_connum[i] ? y + m->lamadr + m->elem_conadr[i] : NULL;
+  ev->work = m->nwork ? d->work + m->elem_workadr[i] : NULL;
+  ev->z = m->elem_znum[i] ? y + m->zadr + m->elem_zadr[i] : NULL;
+}
+
+/* The local index of DOF j in element i among the DOFs it forces (forced) or reads, -1. */
+static int local_of(const hz_model* m, int i, int j, int forced) {
+  int adr = m->elem_locadr[i];
+  for (int a = 0; a < m->elem_locnum[i]; a++)
+    if (m->loc_dof[adr + a] == j && (!forced || m->loc_forced[adr + a])) return a;
+  return -1;
+}
+
+/* Element i's local force a at y with state col moved by dy (y is restored). */
+static double local_force(const hz_model* m, hz_data* d, int i, double t, double* y, int col,
+                          double dy, int a) {
+  double keep = y[col];
+  y[col] = keep + dy;
+  hze_eval ev;
+  gather_local(m, d, i, t, y, &ev);
+  memset(d->lf, 0, (size_t)m->elem_locnum[i] * sizeof *d->lf);
+  m->elem_type[i]->forces(m->elem_impl[i], &ev, d->lf, NULL);
+  y[col] = keep;
+  return d->lf[a];
+}
+
+/* Element i's share of entry (row, col) = (v' of DOF j, q or v of DOF k): the analytic value and
+ * the finite difference that agrees with it best of six: central at four steps from h / STEP_RATIO
+ * to STEP_RATIO^2 h, forward and backward at h.  One-sided differences are what a contact sitting
+ * exactly on its edge (a deflection of 0, where the force has a kink) can be checked by: its
+ * analytic Jacobian is one side's.  Returns 0; 1 when the element does not take part; 2 when it
+ * has states or constraints, whose blocks the entry does not show alone. */
+static int element_share(const hz_model* m, hz_data* d, double t, double* y, int i, int j, int col,
+                         double h, double* an, double* fd) {
+  const hze_type* ty = m->elem_type[i];
+  int k = col % m->ndof, vel = col >= m->ndof;
+  int a = local_of(m, i, j, 1), b = local_of(m, i, k, 0);
+  if (a < 0 || b < 0 || !ty->forces) return 1;
+  if (m->elem_znum[i] || m->elem_connum[i]) return 2;
+  int nl = m->elem_locnum[i];
+  *an = 0.0;
+  if (ty->jacobian) {
+    memset(d->jq, 0, (size_t)(nl * nl) * sizeof *d->jq);
+    memset(d->jv, 0, (size_t)(nl * nl) * sizeof *d->jv);
+    hze_jac jac = {d->jq, d->jv, NULL, NULL, NULL, NULL, NULL, NULL, NULL};
+    hze_eval ev;
+    gather_local(m, d, i, t, y, &ev);
+    ty->jacobian(m->elem_impl[i], &ev, &jac);
+    *an = (vel ? d->jv : d->jq)[a * nl + b] * m->dof_invmass[j];
+  }
+  double w = m->dof_invmass[j];
+  double f0 = local_force(m, d, i, t, y, col, 0.0, a);
+  double fp = local_force(m, d, i, t, y, col, h, a), fm = local_force(m, d, i, t, y, col, -h, a);
+  /* central differences at h / STEP_RATIO, h, STEP_RATIO h and STEP_RATIO^2 h: round-off that
+   * a deflection's lever arm brings (a carried mesh's centre distance) wants the larger steps */
+  double cand[6];
+  int nc = 0;
+  for (double st = h / STEP_RATIO; st <= STEP_RATIO * STEP_RATIO * h * 1.5; st *= STEP_RATIO) {
+    double up = local_force(m, d, i, t, y, col, st, a),
+           down = local_force(m, d, i, t, y, col, -st, a);
+    cand[nc++] = w * (up - down) / (2 * st);
+  }
+  cand[nc++] = w * (fp - f0) / h;
+  cand[nc++] = w * (f0 - fm) / h;
+  *fd = cand[1];
+  for (int c = 0; c < nc; c++)
+    if (fabs(cand[c] - *an) < fabs(*fd - *an)) *fd = cand[c];
+  return 0;
+}
+
+/* The entry (row, col) summed over its elements' best-agreeing differences (element_share);
+ * 1 when the entry is not a force row against a DOF state, or an element of it is left out. */
+static int entry_by_elements(const hz_model* m, hz_data* d, double t, double* y, int row, int col,
+                             double* an, double* fd) {
+  int nd = m->ndof;
+  if (row < nd || row >= 2 * nd || col < 0 || col >= 2 * nd) return 1;
+  double h = fd_step(m, y, col);
+  *an = *fd = 0.0;
+  for (int i = 0; i < m->nelem; i++) {
+    double a1, f1;
+    int r = element_share(m, d, t, y, i, row - nd, col, h, &a1, &f1);
+    if (r == 2) return 1; /* it couples the two but cannot be checked alone: no verdict */
+    if (r) continue;
+    *an += a1;
+    *fd += f1;
+  }
+  return 0;
+}
+
+int hz_jac_blame(const hz_model* m, hz_data* d, double t, const double* y0, int row, int col,
+                 hz_jac_blame_fn fn, void* user) {
+  int nd = m->ndof, n = m->nstate;
+  if (row < nd || row >= 2 * nd || col < 0 || col >= 2 * nd) return 0;
+  double* y = malloc((size_t)n * sizeof *y);
+  if (!y) return -1;
+  memcpy(y, y0, (size_t)n * sizeof *y);
+  double h = fd_step(m, y0, col);
+  int count = 0;
+  for (int i = 0; i < m->nelem; i++) {
+    double an, fd;
+    if (element_share(m, d, t, y, i, row - nd, col, h, &an, &fd)) continue;
+    if (an == 0.0 && fd == 0.0) continue;
+    fn(user, i, an, fd);
+    count++;
+  }
+  free(y);
+  return count;
 }
