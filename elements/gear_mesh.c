@@ -124,9 +124,10 @@ static const hze_param params[NPARAM] = {
                "pinion base radius for the kinematics, with `stiffness` (default m z cos a0 / 2)"},
     [P_RB2] = {"base_radius_gear", HZE_REAL, "m", 0, 0, 10, HZE_MIN_EXCLUSIVE, NULL,
                "gear base radius for the kinematics, with `stiffness`"},
-    [P_FLANK] = {"loaded_flank", HZE_ENUM, "", 0, 0, 0, 0, "ccw|cw|auto",
-                 "without backlash, the one-sided contact's faces: ccw (loaded when the driver turns "
-                 "counter-clockwise), cw, or auto (the windup's sign, no free play)"},
+    [P_FLANK] = {"loaded_flank", HZE_ENUM, "", 2, 0, 0, 0, "ccw|cw|auto",
+                 "without backlash, the faces in contact: auto (whichever the transmitted torque "
+                 "loads: the more compressed, no free play), or only ccw (loaded when the driver "
+                 "turns counter-clockwise) or only cw; a `linear` mesh: ccw unless named"},
     [P_LINEAR] = {"linear", HZE_BOOL, "", 0, 0, 1, 0, NULL,
                   "two-sided linear spring on the loaded_flank's line of action (no contact loss): "
                   "linear models, with a constant `stiffness`"},
@@ -674,8 +675,11 @@ static int declare(hze_build* b, void** impl) {
   s->clip = hze_bool(b, P_CLIP);
   s->lagrange = hze_bool(b, P_LAGRANGE);
   s->constant = hze_bool(b, P_CONSTANT) || !table;
-  s->flank_mode = hze_enum(b, P_FLANK);
   s->linear = hze_bool(b, P_LINEAR);
+  /* without backlash the loaded faces follow the windup (auto) unless named; a linear spring
+   * works on one line of action, the ccw faces' unless named */
+  s->flank_mode = hze_enum(b, P_FLANK);
+  if (s->linear && !hze_is_set(b, P_FLANK)) s->flank_mode = 0;
   s->phase = hze_real(b, P_PHASE);
   if (s->linear && (table || isfinite(s->backlash) || s->flank_mode == 2))
     return hze_fail(b, P_LINEAR, "needs a constant `stiffness`, no backlash and loaded_flank ccw or cw");
@@ -868,10 +872,12 @@ static void evaluate(const mesh* s, const hze_eval* ev, contact* c) {
   double thc = at(q, s->tc);
   int f = 0;
   double d_eff;
-  if (isfinite(s->backlash)) { /* both flanks: the more compressed one touches */
+  /* both flanks: the more compressed one touches, across the free play (auto: none) */
+  double play = isfinite(s->backlash) ? s->backlash : s->flank_mode == 2 ? 0.0 : NAN;
+  if (isfinite(play)) {
     contact c2;
     double d1 = flank_deflection(s, ev, 0, c);
-    double d2 = flank_deflection(s, ev, 1, &c2) - s->backlash;
+    double d2 = flank_deflection(s, ev, 1, &c2) - play;
     if (d2 > d1) {
       *c = c2;
       f = 1;
@@ -880,17 +886,8 @@ static void evaluate(const mesh* s, const hze_eval* ev, contact* c) {
       d_eff = d1;
     }
   } else {
-    if (s->flank_mode == 2) { /* auto: the cw faces when the windup is negative and they touch */
-      contact c2;
-      double d1 = flank_deflection(s, ev, 0, c), d2 = flank_deflection(s, ev, 1, &c2);
-      double w = s->cr[0][0] * (q[s->tp] - thc) + s->cr[0][1] * (q[s->tg] - thc);
-      f = d2 > 0 && w < 0;
-      if (f) *c = c2;
-      d_eff = f ? d2 : d1;
-    } else {
-      f = s->flank_mode == 1;
-      d_eff = flank_deflection(s, ev, f, c);
-    }
+    f = s->flank_mode == 1;
+    d_eff = flank_deflection(s, ev, f, c);
   }
   c->flank = f;
   c->delta = d_eff;
@@ -1052,11 +1049,19 @@ int hz_gear_mesh_carried_load(const void* impl, const double* work) {
   return work ? work[s->warn_slot] != 0.0 : 1;
 }
 
+/* Why a mesh that never touched may have carried nothing, by its contact mode. */
+static const char* no_load_reason(const mesh* s) {
+  if (s->flank_mode != 2 && !isfinite(s->backlash))
+    return "carried no load during the run: does the driver turn the other way? loaded_flank = "
+           "\"auto\" (the default) lets the torque choose the faces";
+  return "carried no load during the run: no torque through it, or its teeth never meet (check "
+         "the centre distance, the bodies' positions and the backlash)";
+}
+
 /* The after-run hook: a mesh that never touched during the run (the engine counts the warning). */
 static int after_run(const void* impl, const double* work, char* msg, int n) {
   if (hz_gear_mesh_carried_load(impl, work)) return 0;
-  snprintf(msg, (size_t)n, "carried no load during the run: does the driver turn clockwise? give "
-           "`backlash` (both flanks work) or loaded_flank = \"cw\" (or \"auto\")");
+  snprintf(msg, (size_t)n, "%s", no_load_reason(impl));
   return 1;
 }
 
@@ -1067,9 +1072,8 @@ int hz_gear_mesh_check_run(const hz_model* m, const hz_data* d, hz_gear_warn_fn 
     if (m->elem_type[e] != &hze_gear_mesh_type) continue;
     if (hz_gear_mesh_carried_load(m->elem_impl[e], d->work + m->elem_workadr[e])) continue;
     char msg[512];
-    snprintf(msg, sizeof msg, "%s: element '%s' (gear_mesh): carried no load during the run: does "
-             "the driver turn clockwise? give `backlash` (both flanks work) or loaded_flank = "
-             "\"cw\" (or \"auto\")", m->elem_src[e], m->elem_name[e]);
+    snprintf(msg, sizeof msg, "%s: element '%s' (gear_mesh): %s", m->elem_src[e], m->elem_name[e],
+             no_load_reason(m->elem_impl[e]));
     warn(user, msg);
     count++;
   }

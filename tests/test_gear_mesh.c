@@ -287,22 +287,32 @@ static void test_integrals(void) {
   }
 }
 
+/* Undamped, frozen stiffness: the energy 1/2 Km delta^2 + kinetic is conserved.  One-sided
+ * (ccw faces only: the teeth part and fly free) to the integrator's tolerance; with both faces
+ * and no free play (auto) the force turns its direction where the contact passes from one face
+ * to the other, a kink each integrator step across it pays for, so somewhat less tightly. */
 static void test_energy(void) {
-  hz_override sets[3] = {{"constant", "true"}, {"zeta", "0"}, {"delta_um", "2"}};
-  hz_model* m = mesh_model(sets, 3);
-  hz_options o;
-  hz_options_default(&o, m);
-  o.rtol = 1e-10;
-  hzt_series s = hzt_run(m, &o);
-  double e0 = hzt_at(&s, 0, 0), worst = 0, fmin_ = HUGE_VAL;
-  for (long i = 0; i < s.n; i++) {
-    worst = fmax(worst, fabs(hzt_at(&s, i, 0) - e0));
-    fmin_ = fmin(fmin_, hzt_at(&s, i, 1));
+  const char* flanks[2] = {"ccw", "auto"};
+  const double tol[2] = {1e-6, 1e-5};
+  for (int k = 0; k < 2; k++) {
+    hz_override sets[4] = {{"constant", "true"}, {"zeta", "0"}, {"delta_um", "2"}, {"loaded_flank", flanks[k]}};
+    hz_model* m = mesh_model(sets, 4);
+    hz_options o;
+    hz_options_default(&o, m);
+    o.rtol = 1e-10;
+    hzt_series s = hzt_run(m, &o);
+    double e0 = hzt_at(&s, 0, 0), worst = 0, fmin_ = HUGE_VAL;
+    for (long i = 0; i < s.n; i++) {
+      worst = fmax(worst, fabs(hzt_at(&s, i, 0) - e0));
+      fmin_ = fmin(fmin_, hzt_at(&s, i, 1));
+    }
+    CHECK(worst < tol[k] * e0, "undamped pair (%s), frozen stiffness: energy drift %.3g of %.4g J", flanks[k],
+          worst / e0, e0);
+    printf("  --  undamped pair (%s faces), frozen Km: energy drift %.2g over 0.05 s (mesh force min %.3g N)\n",
+           flanks[k], worst / e0, fmin_);
+    hzt_series_free(&s);
+    hz_model_free(m);
   }
-  CHECK(worst < 1e-6 * e0, "undamped pair, frozen stiffness: energy drift %.3g of %.4g J", worst / e0, e0);
-  printf("  --  undamped pair, frozen Km: energy drift %.2g over 0.05 s (mesh force min %.3g N)\n", worst / e0, fmin_);
-  hzt_series_free(&s);
-  hz_model_free(m);
 }
 
 static void jac_case(const char* what, const hz_override* sets, int n) {

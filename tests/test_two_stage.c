@@ -82,9 +82,10 @@ int main(void) {
       "ones by %.2g N (largest %.1f N)\n",
       turned.f1 / fwd.f1 - 1, worst, scale);
 
-  /* a one-sided mesh driven clockwise never touches: the after-run check names it */
-  const char* flanks[3] = {"ccw", "cw", "auto"};
-  for (int k = 0; k < 3; k++) {
+  /* a one-sided mesh driven clockwise never touches: the after-run check names it; the cw faces,
+   * auto and the element's default (auto) carry the load */
+  const char* flanks[4] = {"ccw", "cw", "auto", "default"};
+  for (int k = 0; k < 4; k++) {
     hz_override f[1] = {{"flank", flanks[k]}};
     hz_model* m = hzt_model("tests/models/cw_pair.lua", f, 1);
     hz_error err = {0};
@@ -99,7 +100,8 @@ int main(void) {
           n == 1 &&
               strstr(
                   got,
-                  "cw_pair.lua:13: element 'cw_mesh' (gear_mesh): carried no load during the run"),
+                  "cw_pair.lua:13: element 'cw_mesh' (gear_mesh): carried no load during the run: "
+                  "does the driver turn the other way?"),
           "clockwise driver on the ccw faces: want the warning, got %d: \"%s\"", n, got);
       printf("  --  %s\n", got);
     } else {

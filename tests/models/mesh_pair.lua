@@ -17,6 +17,8 @@ local bore1 = param{name = "bore_pinion_mm", default = 10, unit = "mm"}
 local constant = param{name = "constant", default = false}
 local zeta = param{name = "zeta", default = 0.07}
 local backlash = param{name = "backlash_um", default = -1}
+local flank = param{name = "loaded_flank", default = "auto", choices = {"auto", "ccw", "cw"},
+                    doc = "without backlash: the faces in contact"}
 local lagrange = param{name = "lagrange", default = false}
 local th0 = param{name = "theta0_deg", default = 5, unit = "deg", doc = "pinion angle"}
 local delta = param{name = "delta_um", default = 1.0, unit = "um", doc = "initial mesh deflection"}
@@ -38,7 +40,8 @@ gear_mesh{name = "mesh", pinion = p, gear = g, module = mm(m), z_pinion = z1, z_
           addendum = ha, width = mm(25), bore_pinion = mm(bore1), bore_gear = mm(17.5),
           fillet = fillet, root_angle = root, spalls = spalls, constant_stiffness = constant,
           damping_ratio = zeta, lagrange_term = lagrange,
-          backlash = backlash >= 0 and um(backlash) or nil}
+          backlash = backlash >= 0 and um(backlash) or nil,
+          loaded_flank = backlash < 0 and flank or nil}
 -- pinion at th0 with the deflection delta on the line of action (x and y also displaced)
 initial{dof = p.theta, disp = deg(th0) + (um(delta) - um(x0) * math.sin(a0)) / rbp, vel = 0.3}
 initial{dof = p.x, disp = um(x0), vel = 0.01}
