@@ -6,15 +6,18 @@
 #include <string.h>
 
 #include "cli.h"
+#include "hertz_linear.h"
 
 static const char* CHECK_HELP =
     "usage: hertz check MODEL.lua [--set NAME=VALUE]... [--tol T] [--at S]\n"
     "\n"
     "Compiles the model and prints its DOF, state and element counts, the Jacobian's nonzeros,\n"
     "and the worst relative difference between the analytic and a central finite-difference\n"
-    "Jacobian at the initial state, or with --at S at the state the model reaches after S\n"
-    "seconds (contacts loaded, shafts turned).  Fails when that difference exceeds --tol\n"
-    "(default 1e-4) or when a finite-difference entry lies outside the declared pattern.\n";
+    "Jacobian at the state runs start from (the static operating point for a model with\n"
+    "simulation{start = \"static\"}, else the initial values), or with --at S at the state the\n"
+    "model reaches after S seconds (contacts loaded, shafts turned).  Fails when that\n"
+    "difference exceeds --tol (default 1e-4) or when a finite-difference entry lies outside the\n"
+    "declared pattern; the elements behind the worst entry are listed with their shares.\n";
 
 static void print_share(void* user, int e, double analytic, double fd) {
   const hz_model* m = user;
@@ -69,6 +72,17 @@ int hz_cmd_check(int argc, char** argv) {
   double* y = calloc((size_t)m->nstate, sizeof *y);
   hz_jac_report rep;
   if (y) hz_initial_state(m, y);
+  if (y && at == 0 && m->start == HZ_START_STATIC) { /* where the model's runs begin */
+    hz_static_options so;
+    hz_static_options_default(&so);
+    if (hz_static_solve(m, cm.data, &so, y, NULL, &err)) {
+      free(y);
+      rc = hz_cli_fail(&err);
+      hz_cli_unload(&cm);
+      return rc;
+    }
+    printf("state       the static operating point (simulation start = \"static\")\n");
+  }
   if (y && at > 0) { /* integrate to the requested time with the default solver; one sample */
     hz_options o;
     hz_options_default(&o, m);

@@ -192,6 +192,18 @@ if grep -q "gear_mesh 6 roller_bearing 3 pin 3" <<<"$out" && grep -q "^pattern  
   ok "planetary: roller planet bearings (outer race turning with the planet), pattern complete"
 else bad "planetary rollers: $(grep -E 'elements|fd check|pattern' <<<"$out")"; fi
 
+# every shipped model passes the Jacobian check where its runs start (a static start: at the
+# operating point, the meshes loaded)
+for f in "$SRC"/models/*.lua "$SRC"/models/examples/*.lua; do
+  out=$("$HERTZ" check "$f" 2>&1); rc=$?
+  worst=$(sed -n 's/^fd check    worst relative difference \([0-9.e+-]*\).*/\1/p' <<<"$out")
+  if [ $rc -eq 0 ] && [ -n "$worst" ]; then ok "check $(basename "$f"): worst $worst"
+  else bad "check $(basename "$f"): rc $rc, $(grep -E 'fd check|element |error' <<<"$out" | tr '\n' ' ')"; fi
+done
+if "$HERTZ" check "$SRC/models/gearbox_24dof.lua" | grep -q '^state       the static operating point'; then
+  ok "check gearbox_24dof: at the static operating point"
+else bad "check gearbox_24dof does not start at the static operating point"; fi
+
 # the carried meshes' Jacobian passes the check at the start (the ring meshes exactly at their
 # contact edge: one-sided differences) and after 3 ms, with ball and roller planet bearings; a
 # failing check names the elements behind the worst entry, each with its share
