@@ -101,7 +101,8 @@ end
 gear_mesh{name = "mesh", pinion = pinion, gear = gear, module = m, z_pinion = z1, z_gear = z2,
           pressure_angle = a0, width = mm(25), bore_pinion = mm(10), bore_gear = mm(17.5),
           E = E, nu = nu, damping_ratio = zeta_m, spalls = spalls,
-          constant_stiffness = (mesh_k == "mean")}
+          constant_stiffness = (mesh_k == "mean"),
+          loaded_flank = "ccw"} -- the paper's one-sided contact: a spalled pair parts freely
 
 -- the load zone: the mesh pushes the pinion along -n (phi ~ -110 deg), the gear along +n (70 deg)
 if dbearing >= 3 and dangle == -110 then dangle = 70 end

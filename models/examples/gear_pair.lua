@@ -44,7 +44,8 @@ end
 gear_mesh{name = "mesh", pinion = pinion, gear = gear, module = m, z_pinion = z1, z_gear = z2,
           pressure_angle = a0, width = mm(25), bore_pinion = mm(10), bore_gear = mm(17.5),
           damping_ratio = zeta, spalls = spalls,
-          backlash = backlash >= 0 and um(backlash) or nil}
+          backlash = backlash >= 0 and um(backlash) or nil,
+          loaded_flank = backlash < 0 and "ccw" or nil} -- without backlash: the seed's one-sided contact
 
 -- start at speed, at the static equilibrium about it (shaft twists, mesh and support
 -- deflections: `hertz static`)
