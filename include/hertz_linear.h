@@ -44,12 +44,14 @@ typedef struct hz_static_options {
   hz_point_options point;
   double ftol;  /* residual tolerance relative to the largest load (default 1e-10) */
   int max_iter; /* Newton iterations (default 200) */
+  int coarse_samples; /* a coarse start on this many configurations first, when `samples` is at
+                         least 4x more (default 32; 0: none); the root is the full solve's */
 } hz_static_options;
 
 void hz_static_options_default(hz_static_options* o);
 
 typedef struct hz_static_report {
-  int iterations;    /* KINSOL nonlinear iterations */
+  int iterations;    /* KINSOL nonlinear iterations (of the full solve) */
   double residual;   /* largest |mean force| left on a solved DOF, N or N*m */
   double load_scale; /* the largest element load at the initial state or the
                          solution, N or N*m (the residual's scale) */
@@ -58,6 +60,8 @@ typedef struct hz_static_report {
                         ref_dof (N*m): drive minus load; 0 when there is no reference */
   int samples;       /* configurations averaged */
   double window;     /* averaging window, s (0 when frozen) */
+  int coarse_iterations; /* those of the coarse start before it (0: none; negative: it failed and
+                          * the full solve started from the initial state) */
 } hz_static_report;
 
 /* Solve for the operating point.  y (nstate) receives q at equilibrium, v = v0, multipliers 0.

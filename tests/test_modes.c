@@ -241,6 +241,24 @@ static void test_static_gearbox(void) {
     CHECK_REL(out_of(m, out, "input_shaft", "torque"), T2 * rbp / rbg, 1e-6, what);
     CHECK(out_of(m, out, "bearing1", "balls_in_contact") >= 2, "bearing 1 carries on %g balls",
           out_of(m, out, "bearing1", "balls_in_contact"));
+    /* the coarse start (32 of the 1,024 configurations) carries the iteration through the
+     * contacts' closing; the full solve from scratch finds the same root, in many more
+     * iterations of the full average */
+    double* y2 = calloc((size_t)m->nstate, sizeof *y2);
+    hz_static_options full = so;
+    full.coarse_samples = 0;
+    hz_static_report rep2;
+    CHECK(hz_static_solve(m, d, &full, y2, &rep2, &err) == 0, "gearbox static, no coarse start: %s", err.msg);
+    double dq = 0, qmax = 0;
+    for (int j = 0; j < m->ndof; j++) dq = fmax(dq, fabs(y[j] - y2[j])), qmax = fmax(qmax, fabs(y2[j]));
+    CHECK(rep.coarse_iterations > 0 && rep2.coarse_iterations == 0, "coarse start: %d, %d",
+          rep.coarse_iterations, rep2.coarse_iterations);
+    CHECK(dq <= 1e-9 * qmax, "%s N*m: the coarse start's root differs by %.3g of %.3g", loads[c], dq, qmax);
+    CHECK(3 * rep.iterations < rep2.iterations, "%s N*m: %d full iterations after the coarse start, %d without",
+          loads[c], rep.iterations, rep2.iterations);
+    printf("  --  %s N*m: coarse start %d + %d full iterations (without: %d); roots agree to %.1e\n", loads[c],
+           rep.coarse_iterations, rep.iterations, rep2.iterations, dq / qmax);
+    free(y2);
     free(y), free(out);
     hz_data_free(d);
     hz_model_free(m);

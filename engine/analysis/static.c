@@ -25,6 +25,9 @@
 #include "linear_internal.h"
 #include "sundials_compat.h"
 
+/* configurations of the static solve's coarse start (hz_static_options.coarse_samples) */
+#define COARSE_SAMPLES 32
+
 #if SUNDIALS_VERSION_MAJOR < 7
 /* KINSOL's messages stay inside: the report and err say what happened */
 static void quiet_kin(int code, const char* module, const char* fn, char* msg, void* user) {
@@ -40,6 +43,7 @@ void hz_static_options_default(hz_static_options* o) {
   o->point.samples = 1024;
   o->ftol = 1e-10;
   o->max_iter = 200;
+  o->coarse_samples = COARSE_SAMPLES;
 }
 
 /* ---- samples of the steady rotation -------------------------------------------------------- */
@@ -436,6 +440,34 @@ int hz_static_solve(const hz_model* m, hz_data* d, const hz_static_options* o, d
       KINSetMaxSetupCalls(kmem, 1) || KINSetMaxNewtonStep(kmem, 1e6)) {
     rc = hzu_error(err, HZ_ERR_SOLVER, "static: KINSOL setup failed");
     goto done;
+  }
+  int nc = o->coarse_samples;
+  if (nc > 0 && c.pts.n >= 4 * nc) {
+    /* A coarse start: the same equations over nc configurations of the same window, at a
+     * fraction of the cost per iteration, carry the Newton iteration through the contacts'
+     * closing from the unloaded start; the full solve then begins near its root and needs a few
+     * iterations.  Its root is the full solve's alone (the coarse one only starts it), and the
+     * whole is deterministic.  Should the coarse solve fail, the full one starts from scratch. */
+    hzl_points fine = c.pts;
+    c.pts.n = nc;
+    c.pts.dtau = fine.window / nc;
+    N_Vector u0 = N_VClone(u);
+    if (!u0) {
+      rc = hzu_error(err, HZ_ERR_MEMORY, "out of memory");
+      goto done;
+    }
+    N_VScale(1.0, u, u0);
+    int cflag = KINSol(kmem, u, KIN_LINESEARCH, us, fs);
+    long cni = 0;
+    KINGetNumNonlinSolvIters(kmem, &cni);
+    r.coarse_iterations = (int)cni;
+    c.pts = fine;
+    if (cflag < 0 || c.failed) {
+      N_VScale(1.0, u0, u);
+      c.failed = 0;
+      r.coarse_iterations = -r.coarse_iterations;
+    }
+    N_VDestroy(u0);
   }
   int flag = KINSol(kmem, u, KIN_LINESEARCH, us, fs);
   long nni = 0;
