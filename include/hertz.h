@@ -271,6 +271,7 @@ typedef struct hz_stats {
   long err_test_fails, nonlin_iters, nonlin_conv_fails;
   double last_step, wall_s;
   long samples;
+  double start_s; /* of wall_s: finding the start (the static operating point), s */
 } hz_stats;
 
 /* ---- loading and compiling --------------------------------------------------------------- */

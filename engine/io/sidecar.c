@@ -247,6 +247,7 @@ int hz_write_sidecar(const char* path, const char* data_file, hz_format fmt, con
   kv_int(&y, "nonlin_conv_fails", s->nonlin_conv_fails);
   kv_num(&y, "last_step", s->last_step);
   kv_num(&y, "wall_s", s->wall_s);
+  kv_num(&y, "start_s", s->start_s);
   map_end(&y);
 
   str(&y, "elements");

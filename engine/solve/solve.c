@@ -254,6 +254,7 @@ int hz_run(const hz_model* m, hz_data* d, const hz_options* o, hz_sample_fn fn, 
     rc = hz_static_solve(m, d, &so, d->y, NULL, err);
   }
   if (!rc) rc = hz_consistent_multipliers(m, d, 0.0, d->y, err);
+  d->stats.start_s = hzu_wall_seconds() - t0;
   hz_stepper st;
   memset(&st, 0, sizeof st);
   if (!rc) {
