@@ -9,10 +9,10 @@ from conftest import GEARBOX, TWO_MASS
 
 
 def _sidecar_lines(path):
-    # the sidecars differ only in the data file's name and the wall-clock time
+    # the sidecars differ only in the data file's name and the wall-clock times
     data_file = "file: " + os.path.basename(path)[: -len(".yaml")]
     with open(path) as f:
-        return [l for l in f if not l.strip().startswith("wall_s:") and l.strip() != data_file]
+        return [l for l in f if not l.strip().startswith(("wall_s:", "start_s:")) and l.strip() != data_file]
 
 
 @pytest.mark.parametrize("ext", [".csv", ".npy"])
