@@ -293,9 +293,9 @@ static int declare(hze_build* b, void** impl) {
     }
     df->drop = fmin(r[D_DEPTH], fmax(drop, 0.0));
   }
-  s->ci = malloc((size_t)s->nb * sizeof *s->ci);
-  s->si = malloc((size_t)s->nb * sizeof *s->si);
-  if (!s->ci || !s->si) return hze_fail(b, -1, "out of memory");
+  s->ci = hze_alloc(b, (size_t)s->nb, sizeof *s->ci);
+  s->si = hze_alloc(b, (size_t)s->nb, sizeof *s->si);
+  if (!s->ci || !s->si) return 1;
   for (int i = 0; i < s->nb; i++) {
     s->ci[i] = cos(2.0 * M_PI * i / s->nb);
     s->si[i] = sin(2.0 * M_PI * i / s->nb);
@@ -307,12 +307,15 @@ static int declare(hze_build* b, void** impl) {
   if (s->slip > 0 && hzu_slip_walk(&s->walk, s->slip, hze_real(b, P_SLIP_REVS),
                                    hzu_slip_seed(seed, hze_name(b), 0)))
     return hze_fail(b, -1, "out of memory");
+  if (hze_account(b, 2 * (size_t)s->walk.n, sizeof(double))) return 1;
   if (s->jitter > 0) {
-    s->jit = calloc((size_t)s->nb, sizeof *s->jit);
-    if (!s->jit) return hze_fail(b, -1, "out of memory");
-    for (int i = 0; i < s->nb; i++) /* one wander a shaft revolution or so */
+    s->jit = hze_alloc(b, (size_t)s->nb, sizeof *s->jit);
+    if (!s->jit) return 1;
+    for (int i = 0; i < s->nb; i++) { /* one wander a shaft revolution or so */
       if (hzu_slip_jitter(&s->jit[i], s->jitter, 1.0, hzu_slip_seed(seed, hze_name(b), 1 + (uint64_t)i)))
         return hze_fail(b, -1, "out of memory");
+      if (hze_account(b, 2 * (size_t)s->jit[i].n, sizeof(double))) return 1;
+    }
   }
   hze_output(b, "fx", "N");
   hze_output(b, "fy", "N");

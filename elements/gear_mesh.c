@@ -478,23 +478,24 @@ static int build_table(hze_build* b, mesh* s, const mesh_setup* u) {
                     entries, lcm, s->nper, s->npair);
   s->nperiod = (int)lcm;
   s->n = s->nperiod * s->nper;
-  s->angle = malloc((size_t)s->n * sizeof *s->angle);
-  s->k = calloc((size_t)s->n + 1, sizeof *s->k);
-  s->dk = malloc(((size_t)s->n + 1) * sizeof *s->dk);
-  s->pairs = calloc((size_t)s->n, sizeof *s->pairs);
-  s->kpair = calloc((size_t)s->n * s->npair, sizeof *s->kpair);
+  /* the tables stay for the runs: counted against the model's memory budget */
+  size_t n = (size_t)s->n, np = (size_t)s->npair;
+  s->angle = hze_alloc(b, n, sizeof *s->angle);
+  s->k = hze_alloc(b, n + 1, sizeof *s->k);
+  s->dk = hze_alloc(b, n + 1, sizeof *s->dk);
+  s->pairs = hze_alloc(b, n, sizeof *s->pairs);
+  s->kpair = hze_alloc(b, n * np, sizeof *s->kpair);
   if (cw_fault) {
-    s->k2 = calloc((size_t)s->n + 1, sizeof *s->k2);
-    s->dk2 = malloc(((size_t)s->n + 1) * sizeof *s->dk2);
-    s->pairs2 = calloc((size_t)s->n, sizeof *s->pairs2);
-    s->kpair2 = calloc((size_t)s->n * s->npair, sizeof *s->kpair2);
+    s->k2 = hze_alloc(b, n + 1, sizeof *s->k2);
+    s->dk2 = hze_alloc(b, n + 1, sizeof *s->dk2);
+    s->pairs2 = hze_alloc(b, n, sizeof *s->pairs2);
+    s->kpair2 = hze_alloc(b, n * np, sizeof *s->kpair2);
   }
-  double* healthy = calloc((size_t)s->nper * s->npair, sizeof *healthy);
-  if (!s->angle || !s->k || !s->dk || !s->pairs || !s->kpair || !healthy ||
-      (cw_fault && (!s->k2 || !s->dk2 || !s->pairs2 || !s->kpair2))) {
-    free(healthy);
-    return hze_fail(b, -1, "out of memory for the stiffness table");
-  }
+  if (!s->angle || !s->k || !s->dk || !s->pairs || !s->kpair ||
+      (cw_fault && (!s->k2 || !s->dk2 || !s->pairs2 || !s->kpair2)))
+    return 1; /* hze_alloc said why */
+  double* healthy = calloc((size_t)s->nper * np, sizeof *healthy);
+  if (!healthy) return hze_fail(b, -1, "out of memory for the stiffness table");
   const double dth = s->period / s->nper, len = s->eps * s->period;
   int fail = 0;
   for (int i = 0; i < s->nper; i++)

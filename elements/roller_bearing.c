@@ -267,8 +267,8 @@ static void jitter_fill(double* a, double* nu, double* psi, int n, double lo, do
 
 static int slip_build(hze_build* b, bearing* s) {
   const size_t nt = 3 * SLIP_CAGE_TERMS + (size_t)s->nr * 2 * SLIP_ROLLER_TERMS;
-  s->slip_tab = calloc(nt, sizeof *s->slip_tab);
-  if (!s->slip_tab) return hze_fail(b, P_SLIP, "out of memory");
+  s->slip_tab = hze_alloc(b, nt, sizeof *s->slip_tab);
+  if (!s->slip_tab) return 1;
   double *a = s->slip_tab, *nu = a + SLIP_CAGE_TERMS, *psi = nu + SLIP_CAGE_TERMS;
   double* ab = psi + SLIP_CAGE_TERMS;
   uint64_t rng = 0x5EEDull ^ ((uint64_t)hze_int(b, P_SEED) << 17);
@@ -392,9 +392,9 @@ static int declare(hze_build* b, void** impl) {
     }
     df->drop = fmin(r[D_DEPTH], fmax(drop, 0.0));
   }
-  s->ci = malloc((size_t)s->nr * sizeof *s->ci);
-  s->si = malloc((size_t)s->nr * sizeof *s->si);
-  if (!s->ci || !s->si) return hze_fail(b, -1, "out of memory");
+  s->ci = hze_alloc(b, (size_t)s->nr, sizeof *s->ci);
+  s->si = hze_alloc(b, (size_t)s->nr, sizeof *s->si);
+  if (!s->ci || !s->si) return 1;
   for (int i = 0; i < s->nr; i++) {
     s->ci[i] = cos(2.0 * M_PI * i / s->nr);
     s->si[i] = sin(2.0 * M_PI * i / s->nr);

@@ -167,6 +167,16 @@ void hze_state_drives(hze_build* b, int state, int local);
 /* Reserve n doubles of per-run scratch (ev->work). */
 void hze_reserve_work(hze_build* b, int n);
 
+/* Memory the element keeps for its runs (a stiffness table, per-ball constants): count x size
+ * bytes, zeroed, counted against the model's memory budget (HERTZ_MAX_MODEL_MB, which covers
+ * everything compiling a model allocates).  NULL with the compile failed — a message naming the
+ * element, the bytes and the limit — when the budget would be exceeded or memory is short.  The
+ * element frees it with free() in `destroy`. */
+void* hze_alloc(hze_build* b, size_t count, size_t size);
+/* The same account for memory the element allocated by other means (a helper's tables):
+ * 0, or nonzero with the compile failed as above. */
+int hze_account(hze_build* b, size_t count, size_t size);
+
 /* Report an error about parameter `param` (-1: the element as a whole).  Returns a non-zero
  * status to return from declare/check.  The engine prefixes file:line, element and parameter. */
 int hze_fail(hze_build* b, int param, const char* fmt, ...)

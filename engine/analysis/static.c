@@ -93,24 +93,11 @@ void hzl_point_state(const hz_model* m, const hzl_points* p, int k, const double
   for (int c = m->zadr; c < m->nstate; c++) yk[c] = y[c]; /* element states, multipliers */
 }
 
-static void gather(const hz_model* m, hz_data* d, int e, double t, const double* y, hze_eval* ev) {
-  int adr = m->elem_locadr[e], nl = m->elem_locnum[e], nd = m->ndof;
-  for (int a = 0; a < nl; a++) {
-    int j = m->loc_dof[adr + a];
-    d->lq[a] = y[j];
-    d->lv[a] = y[nd + j];
-  }
-  ev->t = t;
-  ev->q = d->lq;
-  ev->v = d->lv;
-  ev->lambda = m->elem_connum[e] ? y + m->lamadr + m->elem_conadr[e] : NULL;
-  ev->work = m->nwork ? d->work + m->elem_workadr[e] : NULL;
-}
 
 static void element_jacobian(const hz_model* m, hz_data* d, int e, double t, const double* y) {
   int nl = m->elem_locnum[e], nk = m->elem_connum[e];
   hze_eval ev;
-  gather(m, d, e, t, y, &ev);
+  hz_gather(m, d, e, t, y, &ev);
   memset(d->jq, 0, (size_t)(nl * nl) * sizeof(double));
   memset(d->jv, 0, (size_t)(nl * nl) * sizeof(double));
   hze_jac jac = {.dfdq = d->jq, .dfdv = d->jv}; /* no element states here: see hzl_no_states */
@@ -222,7 +209,7 @@ static double load_scale(const hz_model* m, hz_data* d, solve_ctx* c) {
     const hze_type* ty = m->elem_type[e];
     if (!ty->forces) continue;
     hze_eval ev;
-    gather(m, d, e, c->pts.t + c->pts.tau0, c->yk, &ev);
+    hz_gather(m, d, e, c->pts.t + c->pts.tau0, c->yk, &ev);
     int nl = m->elem_locnum[e];
     memset(d->lf, 0, (size_t)nl * sizeof *d->lf);
     ty->forces(m->elem_impl[e], &ev, d->lf, m->elem_connum[e] ? d->g : NULL);
@@ -567,7 +554,7 @@ int hz_point_outputs(const hz_model* m, hz_data* d, const hz_point_options* o, c
     for (int e = 0; e < m->nelem; e++) {
       if (!m->elem_type[e]->outputs || !m->elem_outnum[e]) continue;
       hze_eval ev;
-      gather(m, d, e, t, yk, &ev);
+      hz_gather(m, d, e, t, yk, &ev);
       m->elem_type[e]->outputs(m->elem_impl[e], &ev, d->eout + m->elem_outadr[e]);
     }
     for (int i = 0; i < m->nout; i++) out[i] += d->eout[i] / p.n;

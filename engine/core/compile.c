@@ -14,6 +14,7 @@
  *      For every element the engine stores the slot of each (row, column) it may write, so the
  *      run-time assembly is a scatter through precomputed indices.
  */
+#include <limits.h>
 #include <math.h>
 #include <pthread.h>
 #include <stdint.h>
@@ -33,8 +34,25 @@ struct hz_compiler {
   int npair, cappair;
   int* pairadr; /* (nelem) first pair of each element */
   int* pairnum; /* (nelem) its pairs */
+  size_t mem_used; /* bytes charged against the model's memory budget (HZU_LIM_MODEL_MB) */
   hz_error* err;
 };
+
+/* Charge `bytes` (n x size) against the model's memory budget; -1 with err set when it would
+ * be exceeded (or n x size overflows).  `who` names what asks, for the message. */
+static int charge(struct hz_compiler* c, size_t n, size_t size, const char* who, hz_error* err) {
+  size_t bytes, limit = (size_t)hzu_limit(HZU_LIM_MODEL_MB) << 20;
+  if (hzu_mul_size(n, size, &bytes) || bytes > limit - c->mem_used) {
+    hzu_error(err, HZ_ERR_INPUT,
+              "%s (%.4g MiB) would exceed the model's memory budget of %ld MiB, of which %.4g "
+              "MiB is taken (raise it with %s)",
+              who, (double)n * (double)size / 1048576.0, hzu_limit(HZU_LIM_MODEL_MB),
+              (double)c->mem_used / 1048576.0, hzu_limit_env(HZU_LIM_MODEL_MB));
+    return -1;
+  }
+  c->mem_used += bytes;
+  return 0;
+}
 
 /* ---- the hze_ build API ----------------------------------------------------------------- */
 
@@ -268,6 +286,25 @@ void hze_reserve_work(hze_build* b, int n) {
   b->nwork += n;
 }
 
+int hze_account(hze_build* b, size_t count, size_t size) {
+  hz_error e = {0};
+  if (b->failed) return 1;
+  if (charge(b->c, count, size, "its tables", &e)) return hze_fail(b, -1, "%s", e.msg);
+  return 0;
+}
+
+void* hze_alloc(hze_build* b, size_t count, size_t size) {
+  hz_error e = {0};
+  if (b->failed) return NULL; /* the first failure's message stands */
+  if (charge(b->c, count, size, "its tables", &e)) {
+    hze_fail(b, -1, "%s", e.msg);
+    return NULL;
+  }
+  void* p = calloc(count ? count : 1, size ? size : 1);
+  if (!p) hze_fail(b, -1, "out of memory (%.4g MiB for its tables)", (double)count * (double)size / 1048576.0);
+  return p;
+}
+
 int hze_new_state(hze_build* b, const char* name, const char* unit, double z0, double scale) {
   if (!name || !*name) {
     fail_internal(b, -1, "internal: hze_new_state: a state needs a name");
@@ -463,10 +500,20 @@ static int elem_zslots(const hz_model* m, int i) {
   return 3 * z * n + z * z;
 }
 
-static int build_pattern(hz_model* m, const struct hz_compiler* c, hz_error* err) {
+static int build_pattern(hz_model* m, struct hz_compiler* c, hz_error* err) {
   int nd = m->ndof, ns = m->nstate;
-  long cap = 2L * ns + nd;
-  for (int i = 0; i < m->nelem; i++) cap += 2L * elem_slots(m, i) + elem_zslots(m, i);
+  long cap = 2L * ns + nd, nslot = 0, nzslot = 0;
+  for (int i = 0; i < m->nelem; i++) {
+    cap += 2L * elem_slots(m, i) + elem_zslots(m, i);
+    nslot += elem_slots(m, i);
+    nzslot += elem_zslots(m, i);
+  }
+  /* the sort keys (freed below) bound the pattern; the two slot maps and the state slots stay */
+  if (nslot > INT_MAX || nzslot > INT_MAX)
+    return hzu_error(err, HZ_ERR_INPUT, "the Jacobian pattern is too large (%ld slots)", nslot + nzslot);
+  if (charge(c, (size_t)cap, sizeof(uint64_t) + sizeof(int), "the Jacobian pattern", err) ||
+      charge(c, (size_t)(2 * nslot + nzslot), sizeof(int), "the elements' Jacobian slots", err))
+    return err->code;
   uint64_t* key = malloc((size_t)cap * sizeof *key);
   if (!key) return hzu_error(err, HZ_ERR_MEMORY, "out of memory building the Jacobian pattern");
   long n = 0;

@@ -77,10 +77,7 @@ void hz_initial_state(const hz_model* m, double* y) {
   for (int k = 0; k < m->ncon; k++) y[m->lamadr + k] = 0.0;
 }
 
-/* Gather element i's local q, v into d->lq, d->lv and fill ev (its own states and multipliers
- * are read in place from y). */
-static void gather(const hz_model* m, hz_data* d, int i, double t, const double* y,
-                   hze_eval* ev) {
+void hz_gather(const hz_model* m, hz_data* d, int i, double t, const double* y, hze_eval* ev) {
   int adr = m->elem_locadr[i], nl = m->elem_locnum[i], nd = m->ndof;
   for (int a = 0; a < nl; a++) {
     int j = m->loc_dof[adr + a];
@@ -128,7 +125,7 @@ int hz_assemble_forces(const hz_model* m, hz_data* d, double t, const double* y)
     if (!ty->forces && !m->elem_znum[i]) continue;
     int adr = m->elem_locadr[i], nl = m->elem_locnum[i], nk = m->elem_connum[i];
     hze_eval ev;
-    gather(m, d, i, t, y, &ev);
+    hz_gather(m, d, i, t, y, &ev);
     if (m->elem_znum[i] && element_rates(m, d, i, &ev, t)) return -1;
     if (!ty->forces) continue;
     memset(d->lf, 0, (size_t)nl * sizeof *d->lf);
@@ -173,7 +170,7 @@ static void assemble_jacobian(const hz_model* m, hz_data* d, double t, const dou
     int adr = m->elem_locadr[i], nl = m->elem_locnum[i], nk = m->elem_connum[i];
     int nz = m->elem_znum[i];
     hze_eval ev;
-    gather(m, d, i, t, y, &ev);
+    hz_gather(m, d, i, t, y, &ev);
     memset(d->jq, 0, (size_t)(nl * nl) * sizeof(double));
     memset(d->jv, 0, (size_t)(nl * nl) * sizeof(double));
     hze_jac jac = {d->jq, d->jv, NULL, NULL, NULL, NULL, NULL, NULL, NULL};
@@ -302,7 +299,7 @@ double hz_energy(const hz_model* m, hz_data* d, double t, const double* y) {
   for (int i = 0; i < m->nelem; i++) {
     if (!m->elem_type[i]->energy) continue;
     hze_eval ev;
-    gather(m, d, i, t, y, &ev);
+    hz_gather(m, d, i, t, y, &ev);
     e += m->elem_type[i]->energy(m->elem_impl[i], &ev);
   }
   return e;
@@ -319,7 +316,7 @@ int hz_channels(const hz_model* m, hz_data* d, double t, const double* y, double
     for (int i = 0; i < m->nelem; i++) {
       if (!m->elem_type[i]->outputs || !m->elem_outnum[i]) continue;
       hze_eval ev;
-      gather(m, d, i, t, y, &ev);
+      hz_gather(m, d, i, t, y, &ev);
       m->elem_type[i]->outputs(m->elem_impl[i], &ev, d->eout + m->elem_outadr[i]);
     }
   for (int k = 0; k < m->nchan; k++) {

@@ -49,6 +49,7 @@ typedef enum hzu_limit_id {
   HZU_LIM_COLUMNS,       /* columns of a CSV or NPY data file */
   HZU_LIM_DATA_MB,       /* size of a data file read back */
   HZU_LIM_DENSE_MB,      /* the dense linear solver's matrix */
+  HZU_LIM_MODEL_MB,      /* what compiling one model allocates: pattern, slots, element tables */
   HZU_NLIMIT
 } hzu_limit_id;
 long hzu_limit(hzu_limit_id id);
@@ -197,6 +198,9 @@ void hz_warn_count(hz_warning* w, hz_warning_kind k, double t, int elem, const c
 /* Assemble f (and g, and the element-state rates zd) at a state; 0, or -1 with d->fail set on a
  * non-finite force or rate. */
 int hz_assemble_forces(const hz_model* m, hz_data* d, double t, const double* y);
+/* Element i's view of state y: its local q, v gathered into d->lq, d->lv, and ev filled (its own
+ * states and multipliers are read in place from y, its scratch from d->work). */
+void hz_gather(const hz_model* m, hz_data* d, int i, double t, const double* y, hze_eval* ev);
 /* The model-level Jacobian pieces, scattered into vals: dfdq, dfdv (scaled by 1/mass, with sign
  * `fsign`), and constraint blocks; used by hz_jacobian and hz_residual_jacobian. */
 void hz_assemble_jacobian(const hz_model* m, hz_data* d, double t, const double* y, double fsign,

@@ -60,6 +60,7 @@ static const limit_def LIMITS[HZU_NLIMIT] = {
     [HZU_LIM_COLUMNS] = {"HERTZ_MAX_COLUMNS", 100000L, 1L << 30},
     [HZU_LIM_DATA_MB] = {"HERTZ_MAX_DATA_MB", 4096, 1L << 40},
     [HZU_LIM_DENSE_MB] = {"HERTZ_MAX_DENSE_MB", 2048, 1L << 40},
+    [HZU_LIM_MODEL_MB] = {"HERTZ_MAX_MODEL_MB", 4096, 1L << 40},
 };
 
 long hzu_limit(hzu_limit_id id) {

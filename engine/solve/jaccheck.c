@@ -289,21 +289,6 @@ done:
 
 /* ---- one entry, element by element ------------------------------------------------------ */
 
-/* Element i's view of state y, gathered into the data's local workspace. */
-static void gather_local(const hz_model* m, hz_data* d, int i, double t, const double* y,
-                         hze_eval* ev) {
-  int adr = m->elem_locadr[i], nl = m->elem_locnum[i], nd = m->ndof;
-  for (int a = 0; a < nl; a++) {
-    d->lq[a] = y[m->loc_dof[adr + a]];
-    d->lv[a] = y[nd + m->loc_dof[adr + a]];
-  }
-  ev->t = t;
-  ev->q = d->lq;
-  ev->v = d->lv;
-  ev->lambda = m->elem_connum[i] ? y + m->lamadr + m->elem_conadr[i] : NULL;
-  ev->work = m->nwork ? d->work + m->elem_workadr[i] : NULL;
-  ev->z = m->elem_znum[i] ? y + m->zadr + m->elem_zadr[i] : NULL;
-}
 
 /* The local index of DOF j in element i among the DOFs it forces (forced) or reads, -1. */
 static int local_of(const hz_model* m, int i, int j, int forced) {
@@ -319,7 +304,7 @@ static double local_force(const hz_model* m, hz_data* d, int i, double t, double
   double keep = y[col];
   y[col] = keep + dy;
   hze_eval ev;
-  gather_local(m, d, i, t, y, &ev);
+  hz_gather(m, d, i, t, y, &ev);
   memset(d->lf, 0, (size_t)m->elem_locnum[i] * sizeof *d->lf);
   m->elem_type[i]->forces(m->elem_impl[i], &ev, d->lf, NULL);
   y[col] = keep;
@@ -346,7 +331,7 @@ static int element_share(const hz_model* m, hz_data* d, double t, double* y, int
     memset(d->jv, 0, (size_t)(nl * nl) * sizeof *d->jv);
     hze_jac jac = {d->jq, d->jv, NULL, NULL, NULL, NULL, NULL, NULL, NULL};
     hze_eval ev;
-    gather_local(m, d, i, t, y, &ev);
+    hz_gather(m, d, i, t, y, &ev);
     ty->jacobian(m->elem_impl[i], &ev, &jac);
     *an = (vel ? d->jv : d->jq)[a * nl + b] * m->dof_invmass[j];
   }

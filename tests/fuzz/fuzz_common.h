@@ -26,6 +26,7 @@ static void fz_init(void) {
   setenv("HERTZ_MAX_DATA_MB", "64", 1);
   setenv("HERTZ_MAX_LIST", "100000", 1);
   setenv("HERTZ_MAX_ELEMENTS", "2000", 1);
+  setenv("HERTZ_MAX_MODEL_MB", "512", 1);
 }
 
 /* data -> <scratch>/name; returns the path (static storage) */
