@@ -4,7 +4,8 @@
 # eigen-solution of their analytical matrices to 1e-4.   Usage: lin_parker_test.sh HERTZ SRC
 #
 # PUBLISHED: the natural frequencies (Hz, one decimal) that Lin & Parker tabulate for their example
-# system (parameters: their Table 1, the defaults of the model).  EXACT: the eigen-solution of their
+# system (parameters: their Table 1, the defaults of the model), as transcribed with those
+# parameters by an open-source drivetrain package's test suite — the paper itself was not at hand.  EXACT: the eigen-solution of their
 # mass and stiffness matrices written out independently of hertz, tests/reference/lin_parker_1999.py.
 # 0 Hz is the rigid rotation (no sun or carrier torsional support): hertz modes counts it apart.
 set -u
