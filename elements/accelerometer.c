@@ -23,14 +23,14 @@ enum { P_DOF, P_FREQ, P_ZETA, P_MASS, P_LOWPASS, NPARAM };
 
 static const hze_param params[NPARAM] = {
     [P_DOF] = {"dof", HZE_DOF, "", 0, 0, 0, HZE_REQUIRED, NULL,
-               "the housing translation it is mounted on"},
+               "the housing translation it is mounted on", NULL, 0},
     [P_FREQ] = {"resonance", HZE_REAL, "Hz", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL,
-                "mounted resonance frequency"},
-    [P_ZETA] = {"damping", HZE_REAL, "", 0.03, 0, 2, HZE_MIN_EXCLUSIVE, NULL, "damping ratio"},
+                "mounted resonance frequency", NULL, 0},
+    [P_ZETA] = {"damping", HZE_REAL, "", 0.03, 0, 2, HZE_MIN_EXCLUSIVE, NULL, "damping ratio", NULL, 0},
     [P_MASS] = {"mass", HZE_REAL, "kg", 0.01, 0, HUGE_VAL, HZE_MIN_EXCLUSIVE, NULL,
-                "seismic mass (with the mount, as it loads the housing)"},
+                "seismic mass (with the mount, as it loads the housing)", NULL, 0},
     [P_LOWPASS] = {"lowpass", HZE_REAL, "Hz", 0, 0, HUGE_VAL, 0, NULL,
-                   "corner of a 4th-order Butterworth anti-alias filter on the output (0: none)"},
+                   "corner of a 4th-order Butterworth anti-alias filter on the output (0: none)", NULL, 0},
 };
 
 #define FSCALE 1e-7 /* filter states hold the filtered acceleration times this, s^2 */

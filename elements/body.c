@@ -17,13 +17,13 @@ enum { P_MASS, P_INERTIA, P_DOFS, P_POSITION, NPARAM };
 
 static const hze_param params[NPARAM] = {
     [P_MASS] = {"mass", HZE_REAL, "kg", 0.0, 0.0, HUGE_VAL, 0, NULL,
-                "mass carried by the translational DOFs"},
+                "mass carried by the translational DOFs", NULL, 0},
     [P_INERTIA] = {"inertia", HZE_REAL, "kg*m^2", 0.0, 0.0, HUGE_VAL, 0, NULL,
-                   "polar moment of inertia carried by the rotational DOFs"},
+                   "polar moment of inertia carried by the rotational DOFs", NULL, 0},
     [P_DOFS] = {"dofs", HZE_STRINGS, "", 0.0, 0.0, 0.0, 0, NULL,
-                "DOFs to create: x, y, z translate; theta, phi, psi rotate (default x, y, theta)"},
+                "DOFs to create: x, y, z translate; theta, phi, psi rotate (default x, y, theta)", NULL, 0},
     [P_POSITION] = {"position", HZE_REALS, "m", 0.0, -HUGE_VAL, HUGE_VAL, 0, NULL,
-                    "nominal centre {x, y} in the plane, for the elements that need the layout"},
+                    "nominal centre {x, y} in the plane, for the elements that need the layout", NULL, 0},
 };
 
 static int is_rotation(const char* s) {

@@ -11,13 +11,13 @@
 enum { P_DOF, P_VALUE, P_AMP, P_FREQ, P_PHASE, NPARAM };
 
 static const hze_param params[NPARAM] = {
-    [P_DOF] = {"dof", HZE_DOF, "", 0, 0, 0, HZE_REQUIRED, NULL, "the DOF the force acts on"},
+    [P_DOF] = {"dof", HZE_DOF, "", 0, 0, 0, HZE_REQUIRED, NULL, "the DOF the force acts on", NULL, 0},
     [P_VALUE] = {"value", HZE_REAL, "N or N*m", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
-                 "constant part (positive along the DOF)"},
+                 "constant part (positive along the DOF)", NULL, 0},
     [P_AMP] = {"amplitude", HZE_REAL, "N or N*m", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
-               "amplitude of a harmonic part"},
-    [P_FREQ] = {"frequency", HZE_REAL, "Hz", 0, 0, HUGE_VAL, 0, NULL, "frequency of the harmonic part"},
-    [P_PHASE] = {"phase", HZE_REAL, "rad", 0, -HUGE_VAL, HUGE_VAL, 0, NULL, "phase of the harmonic part"},
+               "amplitude of a harmonic part", NULL, 0},
+    [P_FREQ] = {"frequency", HZE_REAL, "Hz", 0, 0, HUGE_VAL, 0, NULL, "frequency of the harmonic part", NULL, 0},
+    [P_PHASE] = {"phase", HZE_REAL, "rad", 0, -HUGE_VAL, HUGE_VAL, 0, NULL, "phase of the harmonic part", NULL, 0},
 };
 
 typedef struct force {

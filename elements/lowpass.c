@@ -13,15 +13,15 @@
 enum { P_INPUT, P_QUANTITY, P_TAU, P_GAIN, P_Y0, NPARAM };
 
 static const hze_param params[NPARAM] = {
-    [P_INPUT] = {"input", HZE_DOF, "", 0, 0, 0, HZE_REQUIRED, NULL, "the DOF the sensor reads"},
+    [P_INPUT] = {"input", HZE_DOF, "", 0, 0, 0, HZE_REQUIRED, NULL, "the DOF the sensor reads", NULL, 0},
     [P_QUANTITY] = {"quantity", HZE_ENUM, "", 0, 0, 0, 0, "displacement|velocity",
-                    "what of the DOF is filtered: its displacement q or its velocity v"},
+                    "what of the DOF is filtered: its displacement q or its velocity v", NULL, 0},
     [P_TAU] = {"tau", HZE_REAL, "s", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL,
-               "time constant (cut-off frequency 1/(2 pi tau))"},
+               "time constant (cut-off frequency 1/(2 pi tau))", NULL, 0},
     [P_GAIN] = {"gain", HZE_REAL, "", 1, -HUGE_VAL, HUGE_VAL, 0, NULL,
-                "static gain (output units per input unit)"},
+                "static gain (output units per input unit)", NULL, 0},
     [P_Y0] = {"y0", HZE_REAL, "", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
-              "initial output, in the output's unit"},
+              "initial output, in the output's unit", NULL, 0},
 };
 
 typedef struct lowpass {

@@ -16,20 +16,20 @@ enum { P_A, P_B, P_FC, P_FS, P_VS, P_S0, P_S1, P_S2, NPARAM };
 
 static const hze_param params[NPARAM] = {
     [P_A] = {"a", HZE_DOF, "", 0, 0, 0, HZE_REQUIRED, NULL,
-             "first DOF (the friction acts against its motion relative to b)"},
+             "first DOF (the friction acts against its motion relative to b)", NULL, 0},
     [P_B] = {"b", HZE_DOF, "", 0, 0, 0, HZE_MAY_BE_GROUND, NULL,
-             "second DOF, or \"ground\" (default)"},
+             "second DOF, or \"ground\" (default)", NULL, 0},
     [P_FC] = {"Fc", HZE_REAL, "N or N*m", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL,
-              "Coulomb (sliding) friction force"},
+              "Coulomb (sliding) friction force", NULL, 0},
     [P_FS] = {"Fs", HZE_REAL, "N or N*m", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL,
-              "breakaway (static) friction force, >= Fc"},
+              "breakaway (static) friction force, >= Fc", NULL, 0},
     [P_VS] = {"vs", HZE_REAL, "m/s or rad/s", 0.01, 0, HUGE_VAL, HZE_MIN_EXCLUSIVE, NULL,
-              "Stribeck velocity"},
+              "Stribeck velocity", NULL, 0},
     [P_S0] = {"sigma0", HZE_REAL, "N/m or N*m/rad", 0, 0, HUGE_VAL,
-              HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL, "bristle stiffness"},
-    [P_S1] = {"sigma1", HZE_REAL, "N*s/m or N*m*s/rad", 0, 0, HUGE_VAL, 0, NULL, "bristle damping"},
+              HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL, "bristle stiffness", NULL, 0},
+    [P_S1] = {"sigma1", HZE_REAL, "N*s/m or N*m*s/rad", 0, 0, HUGE_VAL, 0, NULL, "bristle damping", NULL, 0},
     [P_S2] = {"sigma2", HZE_REAL, "N*s/m or N*m*s/rad", 0, 0, HUGE_VAL, 0, NULL,
-              "viscous friction"},
+              "viscous friction", NULL, 0},
 };
 
 typedef struct lugre {

@@ -18,23 +18,23 @@ enum { P_DOF, P_TORQUE, P_SLOPE, P_SPEED, P_DEPTH, P_MODF, P_MODPH, P_RIPPLE, P_
        P_RPHASE, NPARAM };
 
 static const hze_param params[NPARAM] = {
-    [P_DOF] = {"dof", HZE_DOF, "", 0, 0, 0, HZE_REQUIRED, NULL, "the driven rotation"},
+    [P_DOF] = {"dof", HZE_DOF, "", 0, 0, 0, HZE_REQUIRED, NULL, "the driven rotation", NULL, 0},
     [P_TORQUE] = {"torque", HZE_REAL, "N*m", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
-                  "torque T0 at the reference speed"},
+                  "torque T0 at the reference speed", NULL, 0},
     [P_SLOPE] = {"slope", HZE_REAL, "N*m*s/rad", 0, 0, HUGE_VAL, 0, NULL,
-                 "torque drop per unit speed above the reference, Dm"},
+                 "torque drop per unit speed above the reference, Dm", NULL, 0},
     [P_SPEED] = {"speed", HZE_REAL, "rad/s", 0, -HUGE_VAL, HUGE_VAL, HZE_REQUIRED, NULL,
-                 "reference speed omega_ref (use rpm())"},
+                 "reference speed omega_ref (use rpm())", NULL, 0},
     [P_DEPTH] = {"speed_depth", HZE_REAL, "", 0, 0, 1, HZE_MAX_EXCLUSIVE, NULL,
-                 "depth of a sinusoidal modulation of the reference speed (fraction)"},
-    [P_MODF] = {"speed_frequency", HZE_REAL, "Hz", 0, 0, HUGE_VAL, 0, NULL, "its frequency"},
-    [P_MODPH] = {"speed_phase", HZE_REAL, "rad", 0, -HUGE_VAL, HUGE_VAL, 0, NULL, "its phase"},
-    [P_RIPPLE] = {"ripple", HZE_REAL, "N*m", 0, 0, HUGE_VAL, 0, NULL, "torque ripple amplitude A"},
+                 "depth of a sinusoidal modulation of the reference speed (fraction)", NULL, 0},
+    [P_MODF] = {"speed_frequency", HZE_REAL, "Hz", 0, 0, HUGE_VAL, 0, NULL, "its frequency", NULL, 0},
+    [P_MODPH] = {"speed_phase", HZE_REAL, "rad", 0, -HUGE_VAL, HUGE_VAL, 0, NULL, "its phase", NULL, 0},
+    [P_RIPPLE] = {"ripple", HZE_REAL, "N*m", 0, 0, HUGE_VAL, 0, NULL, "torque ripple amplitude A", NULL, 0},
     [P_RORDER] = {"ripple_order", HZE_REAL, "", 0, 0, 1000, 0, NULL,
-                  "ripple cycles per revolution of the driven DOF (0: use ripple_frequency)"},
+                  "ripple cycles per revolution of the driven DOF (0: use ripple_frequency)", NULL, 0},
     [P_RFREQ] = {"ripple_frequency", HZE_REAL, "Hz", 0, 0, HUGE_VAL, 0, NULL,
-                 "ripple frequency when ripple_order = 0"},
-    [P_RPHASE] = {"ripple_phase", HZE_REAL, "rad", 0, -HUGE_VAL, HUGE_VAL, 0, NULL, "ripple phase"},
+                 "ripple frequency when ripple_order = 0", NULL, 0},
+    [P_RPHASE] = {"ripple_phase", HZE_REAL, "rad", 0, -HUGE_VAL, HUGE_VAL, 0, NULL, "ripple phase", NULL, 0},
 };
 
 typedef struct motor {

@@ -20,19 +20,19 @@ enum { P_A, P_TURN, P_B, P_RADIUS, P_ANGLE, P_K, P_C, NPARAM };
 
 static const hze_param params[NPARAM] = {
     [P_A] = {"a", HZE_BODY, "", 0, 0, 0, HZE_MAY_BE_GROUND, NULL,
-             "body that holds the point (x, y), or ground"},
+             "body that holds the point (x, y), or ground", NULL, 0},
     [P_TURN] = {"turn", HZE_DOF, "", 0, 0, 0, HZE_MAY_BE_GROUND, NULL,
                 "rotation that turns the point about A's centre (e.g. the carrier's theta); "
-                "omitted: fixed"},
+                "omitted: fixed", NULL, 0},
     [P_B] = {"b", HZE_BODY, "", 0, 0, 0, HZE_REQUIRED, NULL,
-             "body whose centre is tied to the point (x, y)"},
+             "body whose centre is tied to the point (x, y)", NULL, 0},
     [P_RADIUS] = {"radius", HZE_REAL, "m", 0, 0, HUGE_VAL, 0, NULL,
-                  "distance r of the point from A's centre"},
+                  "distance r of the point from A's centre", NULL, 0},
     [P_ANGLE] = {"angle", HZE_REAL, "rad", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
-                 "angle phi of the point at zero rotation"},
+                 "angle phi of the point at zero rotation", NULL, 0},
     [P_K] = {"k", HZE_REAL, "N/m", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL,
-             "stiffness (isotropic, in the plane)"},
-    [P_C] = {"c", HZE_REAL, "N*s/m", 0, 0, HUGE_VAL, 0, NULL, "viscous damping"},
+             "stiffness (isotropic, in the plane)", NULL, 0},
+    [P_C] = {"c", HZE_REAL, "N*s/m", 0, 0, HUGE_VAL, 0, NULL, "viscous damping", NULL, 0},
 };
 
 typedef struct pin {

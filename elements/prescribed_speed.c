@@ -13,15 +13,15 @@
 enum { P_DOF, P_SPEED, P_ACCEL, P_DEPTH, P_FREQ, P_PHASE, NPARAM };
 
 static const hze_param params[NPARAM] = {
-    [P_DOF] = {"dof", HZE_DOF, "", 0, 0, 0, HZE_REQUIRED, NULL, "the DOF held at speed"},
+    [P_DOF] = {"dof", HZE_DOF, "", 0, 0, 0, HZE_REQUIRED, NULL, "the DOF held at speed", NULL, 0},
     [P_SPEED] = {"speed", HZE_REAL, "rad/s or m/s", 0, -HUGE_VAL, HUGE_VAL, HZE_REQUIRED, NULL,
-                 "speed at t = 0 (use rpm())"},
+                 "speed at t = 0 (use rpm())", NULL, 0},
     [P_ACCEL] = {"accel", HZE_REAL, "rad/s^2 or m/s^2", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
-                 "constant acceleration of the prescribed speed (run-up)"},
+                 "constant acceleration of the prescribed speed (run-up)", NULL, 0},
     [P_DEPTH] = {"depth", HZE_REAL, "", 0, 0, 1, HZE_MAX_EXCLUSIVE, NULL,
-                 "depth of a sinusoidal speed modulation (fraction)"},
-    [P_FREQ] = {"frequency", HZE_REAL, "Hz", 0, 0, HUGE_VAL, 0, NULL, "modulation frequency"},
-    [P_PHASE] = {"phase", HZE_REAL, "rad", 0, -HUGE_VAL, HUGE_VAL, 0, NULL, "modulation phase"},
+                 "depth of a sinusoidal speed modulation (fraction)", NULL, 0},
+    [P_FREQ] = {"frequency", HZE_REAL, "Hz", 0, 0, HUGE_VAL, 0, NULL, "modulation frequency", NULL, 0},
+    [P_PHASE] = {"phase", HZE_REAL, "rad", 0, -HUGE_VAL, HUGE_VAL, 0, NULL, "modulation phase", NULL, 0},
 };
 
 typedef struct prescribed {

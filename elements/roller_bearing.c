@@ -49,20 +49,20 @@ enum { STIFF_PALMGREN, STIFF_GIVEN };
 
 static const hze_param defect_fields[D_NFIELD] = {
     [D_RACE] = {"race", HZE_ENUM, "", 0, 0, 0, HZE_REQUIRED, "outer|inner|roller|ball",
-                "where the pit is (ball: the same as roller)"},
+                "where the pit is (ball: the same as roller)", NULL, 0},
     [D_WIDTH] = {"width", HZE_REAL, "m", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL,
-                 "circumferential width Wd"},
+                 "circumferential width Wd", NULL, 0},
     [D_DEPTH] = {"depth", HZE_REAL, "m", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL,
-                 "depth H"},
+                 "depth H", NULL, 0},
     [D_ANGLE] = {"angle", HZE_REAL, "rad", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
                  "centre: outer race, fixed; inner race, at t = 0 (turns with the shaft); roller, "
-                 "spin phase"},
+                 "spin phase", NULL, 0},
     [D_PROFILE] = {"profile", HZE_ENUM, "", 0, 0, 0, 0, "rect|halfsine",
-                   "drop across the pit: step or half-sine"},
+                   "drop across the pit: step or half-sine", NULL, 0},
     [D_ROLLER] = {"roller", HZE_INT, "", 1, 1, 1000, 0, NULL,
-                  "which roller (roller defects), 1-based"},
+                  "which roller (roller defects), 1-based", NULL, 0},
     [D_LENGTH] = {"length", HZE_REAL, "m", 0, 0, HUGE_VAL, 0, NULL,
-                  "axial extent of the pit; 0 or >= roller_length: across the whole roller"},
+                  "axial extent of the pit; 0 or >= roller_length: across the whole roller", NULL, 0},
 };
 
 enum {
@@ -94,51 +94,51 @@ enum {
 };
 
 static const hze_param params[NPARAM] = {
-    [P_INNER] = {"inner", HZE_BODY, "", 0, 0, 0, HZE_REQUIRED, NULL, "inner-race body (x, y)"},
+    [P_INNER] = {"inner", HZE_BODY, "", 0, 0, 0, HZE_REQUIRED, NULL, "inner-race body (x, y)", NULL, 0},
     [P_OUTER] = {"outer", HZE_BODY, "", 0, 0, 0, HZE_MAY_BE_GROUND, NULL,
-                 "outer-race body (x, y), or ground"},
+                 "outer-race body (x, y), or ground", NULL, 0},
     [P_SHAFT] = {"shaft", HZE_DOF, "", 0, 0, 0, HZE_MAY_BE_GROUND, NULL,
-                 "rotation carrying the inner race; omitted: the shaft turns at `speed`"},
+                 "rotation carrying the inner race; omitted: the shaft turns at `speed`", NULL, 0},
     [P_SPEED] = {"speed", HZE_REAL, "rad/s", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
-                 "shaft speed when no `shaft` DOF is given"},
-    [P_NR] = {"n_rollers", HZE_INT, "", 0, 1, 200, HZE_REQUIRED, NULL, "number of rollers Z"},
+                 "shaft speed when no `shaft` DOF is given", NULL, 0},
+    [P_NR] = {"n_rollers", HZE_INT, "", 0, 1, 200, HZE_REQUIRED, NULL, "number of rollers Z", NULL, 0},
     [P_DR] = {"roller_diameter", HZE_REAL, "m", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE,
-              NULL, "roller diameter D"},
+              NULL, "roller diameter D", NULL, 0},
     [P_LR] = {"roller_length", HZE_REAL, "m", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE,
-              NULL, "effective roller length l (the straight part in contact)"},
+              NULL, "effective roller length l (the straight part in contact)", NULL, 0},
     [P_DM] = {"pitch_diameter", HZE_REAL, "m", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE,
-              NULL, "pitch diameter dm"},
-    [P_CLEARANCE] = {"clearance", HZE_REAL, "m", 0, 0, 1e-3, 0, NULL, "diametral clearance c"},
-    [P_METHOD] = {"stiffness", HZE_ENUM, "", 0, 0, 0, 0, "palmgren|given", "how K is found"},
+              NULL, "pitch diameter dm", NULL, 0},
+    [P_CLEARANCE] = {"clearance", HZE_REAL, "m", 0, 0, 1e-3, 0, NULL, "diametral clearance c", NULL, 0},
+    [P_METHOD] = {"stiffness", HZE_ENUM, "", 0, 0, 0, 0, "palmgren|given", "how K is found", NULL, 0},
     [P_K] = {"k_contact", HZE_REAL, "N/m^(10/9)", 0, 0, HUGE_VAL, HZE_MIN_EXCLUSIVE, NULL,
-             "combined roller stiffness K (stiffness = \"given\")"},
+             "combined roller stiffness K (stiffness = \"given\")", NULL, 0},
     [P_E] = {"E", HZE_REAL, "Pa", 206e9, 0, HUGE_VAL, HZE_MIN_EXCLUSIVE, NULL,
-             "Young's modulus (scales Palmgren's steel constant by E')"},
-    [P_NU] = {"nu", HZE_REAL, "", 0.3, 0, 0.5, HZE_MAX_EXCLUSIVE, NULL, "Poisson's ratio"},
+             "Young's modulus (scales Palmgren's steel constant by E')", NULL, 0},
+    [P_NU] = {"nu", HZE_REAL, "", 0.3, 0, 0.5, HZE_MAX_EXCLUSIVE, NULL, "Poisson's ratio", NULL, 0},
     [P_RHO] = {"density", HZE_REAL, "kg/m^3", 7850, 0, HUGE_VAL, HZE_MIN_EXCLUSIVE, NULL,
-               "roller density (roller mass for the damping)"},
-    [P_ZETA] = {"zeta", HZE_REAL, "", 0.05, 0, 10, 0, NULL, "contact damping ratio at delta0"},
+               "roller density (roller mass for the damping)", NULL, 0},
+    [P_ZETA] = {"zeta", HZE_REAL, "", 0.05, 0, 10, 0, NULL, "contact damping ratio at delta0", NULL, 0},
     [P_DELTA0] = {"delta0", HZE_REAL, "m", 5e-6, 0, 1e-3, HZE_MIN_EXCLUSIVE, NULL,
-                  "reference deflection for the linearised damping"},
+                  "reference deflection for the linearised damping", NULL, 0},
     [P_C] = {"c_contact", HZE_REAL, "N*s/m", 0, 0, HUGE_VAL, 0, NULL,
-             "contact damping per roller, overrides zeta when given"},
+             "contact damping per roller, overrides zeta when given", NULL, 0},
     [P_CLIP] = {"clip", HZE_BOOL, "", 1, 0, 1, 0, NULL,
-                "clip Q >= 0: a contact pushes, never pulls"},
+                "clip Q >= 0: a contact pushes, never pulls", NULL, 0},
     [P_PHASE] = {"cage_phase", HZE_REAL, "rad", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
-                 "angle of roller 1 at theta_s = 0"},
+                 "angle of roller 1 at theta_s = 0", NULL, 0},
     [P_DEFECTS] = {"defects", HZE_RECORDS, "", 0, 0, 0, 0, NULL,
                    "localized defects: {race=, width=, depth=, angle=, profile=, roller=}",
                    defect_fields, D_NFIELD},
     [P_CURVATURE] = {"race_curvature", HZE_BOOL, "", 0, 0, 1, 0, NULL,
-                     "correct the drop for the race's curvature (outer smaller, inner larger)"},
+                     "correct the drop for the race's curvature (outer smaller, inner larger)", NULL, 0},
     [P_SLIP] =
         {"slip", HZE_REAL, "", 0, 0, 0.2, 0, NULL,
-         "RMS relative jitter of the cage speed (0: pure rolling; measured bearings 0.01-0.02)"},
+         "RMS relative jitter of the cage speed (0: pure rolling; measured bearings 0.01-0.02)", NULL, 0},
     [P_SEED] = {"seed", HZE_INT, "", 1, 0, 2147483647, 0, NULL,
-                "seed of the slip jitter: the same seed gives the same jitter"},
+                "seed of the slip jitter: the same seed gives the same jitter", NULL, 0},
     [P_OUTER_SHAFT] = {"outer_shaft", HZE_DOF, "", 0, 0, 0, HZE_MAY_BE_GROUND, NULL,
                        "rotation carrying the outer race (a planet bearing: the planet's theta); "
-                       "omitted: the outer race does not turn"},
+                       "omitted: the outer race does not turn", NULL, 0},
 };
 
 typedef struct defect {
@@ -245,21 +245,14 @@ static void small_sincos(double x, double* sn, double* cs) {
   *cs = 1.0 - x2 / 2.0 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0 * (1.0 - x2 / 56.0)));
 }
 
-/* splitmix64: a small, portable, seeded generator (compile time only) */
-static uint64_t mix(uint64_t* s) {
-  uint64_t z = (*s += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-static double uniform(uint64_t* s) { return (double)(mix(s) >> 11) * 0x1.0p-53; }
+
 
 /* n terms, frequencies log-spaced in [lo, hi] cycles/rev (one per stratum), speed RMS `rms` */
 static void jitter_fill(double* a, double* nu, double* psi, int n, double lo, double hi, double rms,
                         uint64_t* rng) {
   for (int k = 0; k < n; k++) {
-    nu[k] = lo * pow(hi / lo, (k + uniform(rng)) / n);
-    psi[k] = 2.0 * M_PI * uniform(rng);
+    nu[k] = lo * pow(hi / lo, (k + hze_rng_uniform(rng)) / n);
+    psi[k] = 2.0 * M_PI * hze_rng_uniform(rng);
     /* a_k w_k = rms sqrt(2/n): sum of (a_k w_k)^2 / 2 = rms^2 */
     a[k] = rms * sqrt(2.0 / n) / (2.0 * M_PI * nu[k]);
   }
@@ -280,7 +273,7 @@ static int slip_build(hze_build* b, bearing* s) {
   for (int i = 0; i < s->nr; i++)
     for (int k = 0; k < SLIP_ROLLER_TERMS;
          k++) { /* a sin(x + psi) = a cos(psi) sin x + a sin(psi) cos x */
-      double ph = 2.0 * M_PI * uniform(&rng);
+      double ph = 2.0 * M_PI * hze_rng_uniform(&rng);
       ab[(i * SLIP_ROLLER_TERMS + k) * 2] = ar[k] * cos(ph);
       ab[(i * SLIP_ROLLER_TERMS + k) * 2 + 1] = ar[k] * sin(ph);
     }

@@ -7,13 +7,13 @@
 #include "linear_coupling.h"
 
 static const hze_param params[HZ_LC_NPARAM] = {
-    [HZ_LC_A] = {"a", HZE_DOF, "", 0, 0, 0, HZE_REQUIRED, NULL, "first DOF (a rotation)"},
+    [HZ_LC_A] = {"a", HZE_DOF, "", 0, 0, 0, HZE_REQUIRED, NULL, "first DOF (a rotation)", NULL, 0},
     [HZ_LC_B] = {"b", HZE_DOF, "", 0, 0, 0, HZE_MAY_BE_GROUND, NULL,
-                 "second DOF, or \"ground\" (default)"},
+                 "second DOF, or \"ground\" (default)", NULL, 0},
     [HZ_LC_K] = {"k", HZE_REAL, "N*m/rad", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL,
-                 "torsional stiffness"},
+                 "torsional stiffness", NULL, 0},
     [HZ_LC_C] = {"c", HZE_REAL, "N*m*s/rad", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
-                 "torsional damping"},
+                 "torsional damping", NULL, 0},
 };
 
 static int declare(hze_build* b, void** impl) {

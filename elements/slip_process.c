@@ -10,24 +10,14 @@
  */
 #include "slip_process.h"
 
+#include "hertz_element.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-/* splitmix64 */
-static uint64_t next(uint64_t* x) {
-  uint64_t z = (*x += 0x9e3779b97f4a7c15ull);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
-}
-
 uint64_t hzu_slip_seed(uint64_t seed, const char* name, uint64_t k) {
-  uint64_t h = 1469598103934665603ull ^ seed;
-  for (const char* c = name; c && *c; c++) h = (h ^ (unsigned char)*c) * 1099511628211ull;
-  uint64_t s = h ^ (k * 0x9e3779b97f4a7c15ull);
-  next(&s);
-  return s;
+  return hze_rng_seed(seed, name, k);
 }
 
 static int build(hzu_slip* p, double amp, double corr_revs, uint64_t seed, int integrate) {
@@ -57,7 +47,7 @@ static int build(hzu_slip* p, double amp, double corr_revs, uint64_t seed, int i
   uint64_t g = seed;
   for (int k = 1; k <= K; k++) {
     double kap = (double)k / revs; /* rad^-1 */
-    double ph = 2.0 * M_PI * (double)(next(&g) >> 11) * 0x1.0p-53;
+    double ph = 2.0 * M_PI * hze_rng_uniform(&g);
     double zr = cos(ph), zi = sin(ph), rr = cos(kap * p->h), ri = sin(kap * p->h);
     double s0 = zi;
     for (int j = 0; j < n; j++) {

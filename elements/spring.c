@@ -7,13 +7,13 @@
 #include "linear_coupling.h"
 
 static const hze_param params[HZ_LC_NPARAM] = {
-    [HZ_LC_A] = {"a", HZE_DOF, "", 0, 0, 0, HZE_REQUIRED, NULL, "first DOF (a translation)"},
+    [HZ_LC_A] = {"a", HZE_DOF, "", 0, 0, 0, HZE_REQUIRED, NULL, "first DOF (a translation)", NULL, 0},
     [HZ_LC_B] = {"b", HZE_DOF, "", 0, 0, 0, HZE_MAY_BE_GROUND, NULL,
-                 "second DOF, or \"ground\" (default)"},
+                 "second DOF, or \"ground\" (default)", NULL, 0},
     [HZ_LC_K] = {"k", HZE_REAL, "N/m", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL,
-                 "stiffness"},
+                 "stiffness", NULL, 0},
     [HZ_LC_C] = {"c", HZE_REAL, "N*s/m", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
-                 "viscous damping (negative: self-excitation, with a warning)"},
+                 "viscous damping (negative: self-excitation, with a warning)", NULL, 0},
 };
 
 static int declare(hze_build* b, void** impl) {

@@ -15,15 +15,15 @@ enum { P_BODY, P_SHAFT, P_SPEED, P_ME, P_PHASE, NPARAM };
 
 static const hze_param params[NPARAM] = {
     [P_BODY] = {"body", HZE_BODY, "", 0, 0, 0, HZE_REQUIRED, NULL,
-                "the body (x, y) the rotor pushes"},
+                "the body (x, y) the rotor pushes", NULL, 0},
     [P_SHAFT] = {"shaft", HZE_DOF, "", 0, 0, 0, HZE_MAY_BE_GROUND, NULL,
-                 "the rotation carrying the unbalance; omitted: the rotor turns at `speed`"},
+                 "the rotation carrying the unbalance; omitted: the rotor turns at `speed`", NULL, 0},
     [P_SPEED] = {"speed", HZE_REAL, "rad/s", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
-                 "rotor speed when no `shaft` DOF is given"},
+                 "rotor speed when no `shaft` DOF is given", NULL, 0},
     [P_ME] = {"unbalance", HZE_REAL, "kg*m", 0, 0, HUGE_VAL, HZE_REQUIRED, NULL,
-              "mass times eccentricity m e (1 g mm = 1e-6 kg m)"},
+              "mass times eccentricity m e (1 g mm = 1e-6 kg m)", NULL, 0},
     [P_PHASE] = {"phase", HZE_REAL, "rad", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
-                 "angle of the heavy spot at theta = 0"},
+                 "angle of the heavy spot at theta = 0", NULL, 0},
 };
 
 typedef struct unbalance {

@@ -32,6 +32,7 @@
 #define HERTZ_ELEMENT_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 #ifdef __cplusplus
 extern "C" {
@@ -191,6 +192,16 @@ void hze_warn(hze_build* b, int param, const char* fmt, ...)
     __attribute__((format(printf, 3, 4)))
 #endif
     ;
+
+/* ---- deterministic random numbers (compile time) ----------------------------------------- */
+
+/* splitmix64: a small seeded generator for what an element draws once when it is compiled (a
+ * slip process, random phases), so that the same model, parameters and seed give bit-identical
+ * runs.  hze_rng_seed mixes the user's seed, a tag (the element's name: hze_name) and an index
+ * into a state; hze_rng_next advances it; hze_rng_uniform gives [0, 1).  Never in `forces`. */
+uint64_t hze_rng_seed(uint64_t seed, const char* tag, uint64_t k);
+uint64_t hze_rng_next(uint64_t* state);
+double hze_rng_uniform(uint64_t* state);
 
 /* ---- run metadata (sidecar) ------------------------------------------------------------- */
 

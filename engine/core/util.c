@@ -174,3 +174,23 @@ char* hzu_name_list(const char* const* names, int n) {
     for (n = 0; names && names[n]; n++) {}
   return hzu_name_list_of(names, n, sizeof *names, 0);
 }
+
+/* ---- splitmix64 (hertz_element.h) ------------------------------------------------------------ */
+
+uint64_t hze_rng_next(uint64_t* x) {
+  uint64_t z = (*x += 0x9e3779b97f4a7c15ull);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+double hze_rng_uniform(uint64_t* x) { return (double)(hze_rng_next(x) >> 11) * 0x1.0p-53; }
+
+/* FNV-1a of the tag over the seed, the index mixed in, one step of the generator */
+uint64_t hze_rng_seed(uint64_t seed, const char* tag, uint64_t k) {
+  uint64_t h = 1469598103934665603ull ^ seed;
+  for (const char* c = tag; c && *c; c++) h = (h ^ (unsigned char)*c) * 1099511628211ull;
+  uint64_t s = h ^ (k * 0x9e3779b97f4a7c15ull);
+  hze_rng_next(&s);
+  return s;
+}

@@ -19,27 +19,17 @@
 
 /* ---- random numbers ----------------------------------------------------------------------- */
 
-uint64_t hz_rng_next(uint64_t* x) {
-  uint64_t z = (*x += 0x9e3779b97f4a7c15ull);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
-}
+/* the dataset's names for the engine's one generator (hze_rng_*, engine/core/util.c) */
+uint64_t hz_rng_next(uint64_t* x) { return hze_rng_next(x); }
 
-double hz_rng_uniform(uint64_t* x) { return (double)(hz_rng_next(x) >> 11) * 0x1.0p-53; }
+double hz_rng_uniform(uint64_t* x) { return hze_rng_uniform(x); }
 
 double hz_rng_normal(uint64_t* x) {
   double u = hz_rng_uniform(x), v = hz_rng_uniform(x);
   return sqrt(-2.0 * log(1.0 - u)) * cos(2.0 * M_PI * v);
 }
 
-uint64_t hz_rng_seed(uint64_t seed, const char* tag, uint64_t k) {
-  uint64_t h = 1469598103934665603ull ^ seed;
-  for (const char* c = tag; c && *c; c++) h = (h ^ (unsigned char)*c) * 1099511628211ull;
-  uint64_t s = h ^ (k * 0x9e3779b97f4a7c15ull);
-  hz_rng_next(&s);
-  return s;
-}
+uint64_t hz_rng_seed(uint64_t seed, const char* tag, uint64_t k) { return hze_rng_seed(seed, tag, k); }
 
 /* ---- parsing ------------------------------------------------------------------------------ */
 

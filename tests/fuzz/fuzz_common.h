@@ -30,7 +30,7 @@ static void fz_init(void) {
 }
 
 /* data -> <scratch>/name; returns the path (static storage) */
-static const char* fz_write(const char* name, const uint8_t* data, size_t size) {
+static inline const char* fz_write(const char* name, const uint8_t* data, size_t size) {
   static char path[512];
   fz_init();
   snprintf(path, sizeof path, "%s/%s", fz_dir, name);
