@@ -75,13 +75,14 @@ int hz_cmd_check(int argc, char** argv) {
   if (y && at == 0 && m->start == HZ_START_STATIC) { /* where the model's runs begin */
     hz_static_options so;
     hz_static_options_default(&so);
-    if (hz_static_solve(m, cm.data, &so, y, NULL, &err)) {
-      free(y);
-      rc = hz_cli_fail(&err);
-      hz_cli_unload(&cm);
-      return rc;
+    hz_error serr = {0};
+    if (hz_static_solve(m, cm.data, &so, y, NULL, &serr)) {
+      /* the Jacobian can still be checked where the elements start; the run would fail here */
+      hz_initial_state(m, y);
+      printf("state       the initial values: the static start failed (%s)\n", serr.msg);
+    } else {
+      printf("state       the static operating point (simulation start = \"static\")\n");
     }
-    printf("state       the static operating point (simulation start = \"static\")\n");
   }
   if (y && at > 0) { /* integrate to the requested time with the default solver; one sample */
     hz_options o;

@@ -200,6 +200,17 @@ for f in "$SRC"/models/*.lua "$SRC"/models/examples/*.lua; do
   if [ $rc -eq 0 ] && [ -n "$worst" ]; then ok "check $(basename "$f"): worst $worst"
   else bad "check $(basename "$f"): rc $rc, $(grep -E 'fd check|element |error' <<<"$out" | tr '\n' ' ')"; fi
 done
+# a static start that fails: the check falls back to the initial values and says why
+cat >"$work/free_static.lua" <<'EOF'
+model "free_static"
+local b = body{name = "b", dofs = {"x"}, mass = 1}
+force{name = "push", dof = b.x, value = 10}
+simulation{start = "static"}
+EOF
+out=$("$HERTZ" check "$work/free_static.lua" 2>&1); rc=$?
+if [ $rc -eq 0 ] && grep -q "^state       the initial values: the static start failed (static: no equilibrium: 'b.x' can move freely" <<<"$out"; then
+  ok "check: a failed static start falls back to the initial values"
+else bad "check with a failing static start: rc $rc, $(tr '\n' ' ' <<<"$out")"; fi
 if "$HERTZ" check "$SRC/models/gearbox_24dof.lua" | grep -q '^state       the static operating point'; then
   ok "check gearbox_24dof: at the static operating point"
 else bad "check gearbox_24dof does not start at the static operating point"; fi
