@@ -29,18 +29,21 @@
  * the cage's.  Both are smooth tables built here, so the RHS stays deterministic and C1.
  */
 #include <math.h>
-#include <stdio.h>
 #include <stdlib.h>
-#include <string.h>
 
 #include "hertz_element.h"
+#include "rolling_bearing.h"
 #include "slip_process.h"
 
-#define MAX_DEFECTS 16
-
-enum { D_RACE, D_WIDTH, D_DEPTH, D_ANGLE, D_PROFILE, D_BALL, D_NFIELD };
-enum { RACE_OUTER, RACE_INNER, RACE_BALL };
-enum { PROFILE_RECT, PROFILE_HALFSINE };
+enum {
+  D_RACE = HZU_PIT_RACE,
+  D_WIDTH = HZU_PIT_WIDTH,
+  D_DEPTH = HZU_PIT_DEPTH,
+  D_ANGLE = HZU_PIT_ANGLE,
+  D_PROFILE = HZU_PIT_PROFILE,
+  D_BALL = HZU_PIT_WHICH,
+  D_NFIELD
+};
 
 static const hze_param defect_fields[D_NFIELD] = {
     [D_RACE] = {"race", HZE_ENUM, "", 0, 0, 0, HZE_REQUIRED, "outer|inner|ball", "where the pit is", NULL, 0},
@@ -116,25 +119,16 @@ static const hze_param params[NPARAM] = {
                        "omitted: the outer race does not turn", NULL, 0},
 };
 
-typedef struct defect {
-  int race, profile, ball;
-  double half;  /* angular half-width on the race (or ball) */
-  double drop;  /* Delta, m */
-  double angle;
-} defect;
-
 typedef struct bearing {
-  int xi, yi, xo, yo, th; /* local DOFs; xo/yo HZE_GROUND, th -1 when absent */
-  int tho;                /* outer race rotation (physics.md 13.3), -1 when it does not turn */
-  int nloc;
+  hzu_races r;
   int nb, clip;
   double db, dm, gamma, half_clear;
   double cage;   /* omega_cage / omega_shaft */
   double spin;   /* ball spin relative to the cage per shaft radian, (dm/2db)(1 - gamma^2) */
-  double k, c, phase, speed;
+  double k, c, phase;
   double ki, ko; /* inner and outer contact stiffness (metadata) */
   int ndef;
-  defect def[MAX_DEFECTS];
+  hzu_pit def[HZU_MAX_PITS];
   double* ci; /* (nb) cos and sin of 2 pi i / Nb: each ball is the cage angle plus a fixed */
   double* si; /* rotation, so one sincos per evaluation places all the balls */
   double slip, jitter;
@@ -212,40 +206,15 @@ static int check(hze_build* b) {
     return hze_fail(b, P_DB, "%g m is not smaller than the pitch diameter %g m", db, dm);
   if (hze_enum(b, P_METHOD) == 2 && !hze_is_set(b, P_K))
     return hze_fail(b, P_K, "is required when stiffness = \"given\"");
-  int n;
-  const double* d = hze_records(b, P_DEFECTS, &n);
-  if (n > MAX_DEFECTS) return hze_fail(b, P_DEFECTS, "at most %d defects, got %d", MAX_DEFECTS, n);
-  for (int i = 0; i < n; i++) {
-    const double* r = d + i * D_NFIELD;
-    int race = (int)r[D_RACE];
-    double circ = M_PI * (race == RACE_OUTER ? dm + db : race == RACE_INNER ? dm - db : db);
-    if (r[D_WIDTH] >= circ)
-      return hze_fail(b, P_DEFECTS, "defect %d: width %g m is not smaller than the %s circumference %g m",
-                      i + 1, r[D_WIDTH], race == RACE_BALL ? "ball" : "race", circ);
-    if (race == RACE_BALL && r[D_BALL] > hze_int(b, P_NB))
-      return hze_fail(b, P_DEFECTS, "defect %d: ball %d, but the bearing has %d balls", i + 1,
-                      (int)r[D_BALL], hze_int(b, P_NB));
-  }
-  return 0;
+  hzu_bearing_geometry g = {hze_int(b, P_NB), db, dm, "ball"};
+  return hzu_pits_check(b, P_DEFECTS, D_NFIELD, &g);
 }
 
 static int declare(hze_build* b, void** impl) {
   bearing* s = calloc(1, sizeof *s);
   if (!s) return hze_fail(b, -1, "out of memory");
   *impl = s;
-  s->xi = hze_bind_dof(b, P_INNER, "x", HZE_FORCED);
-  s->yi = hze_bind_dof(b, P_INNER, "y", HZE_FORCED);
-  s->xo = hze_bind_dof(b, P_OUTER, "x", HZE_FORCED);
-  s->yo = hze_bind_dof(b, P_OUTER, "y", HZE_FORCED);
-  s->th = hze_bind_dof(b, P_SHAFT, NULL, HZE_READ);
-  s->tho = hze_bind_dof(b, P_OUTER_SHAFT, NULL, HZE_READ);
-  if (s->xi < 0 || s->yi < 0 || s->xo == -2 || s->yo == -2 || s->th == -2 || s->tho == -2) return 1;
-  if (s->tho >= 0 && hze_dof_kind_of(b, s->tho) != HZE_ANGLE)
-    return hze_fail(b, P_OUTER_SHAFT, "must be a rotation");
-  s->tho = s->tho >= 0 ? s->tho : -1;
-  if (s->th >= 0 && hze_dof_kind_of(b, s->th) != HZE_ANGLE)
-    return hze_fail(b, P_SHAFT, "must be a rotation");
-  s->nloc = 2 + (s->xo >= 0) + (s->yo >= 0) + (s->th >= 0) + (s->tho >= 0);
+  if (hzu_races_bind(b, &s->r, P_INNER, P_OUTER, P_SHAFT, P_OUTER_SHAFT, P_SPEED)) return 1;
   s->nb = hze_int(b, P_NB);
   s->db = hze_real(b, P_DB);
   s->dm = hze_real(b, P_DM);
@@ -254,7 +223,6 @@ static int declare(hze_build* b, void** impl) {
   s->cage = 0.5 * (1 - s->gamma);
   s->spin = (s->dm / (2 * s->db)) * (1 - s->gamma * s->gamma);
   s->phase = hze_real(b, P_PHASE);
-  s->speed = hze_real(b, P_SPEED);
   s->clip = hze_bool(b, P_CLIP);
   int method = hze_enum(b, P_METHOD);
   double E = hze_real(b, P_E), nu = hze_real(b, P_NU);
@@ -271,28 +239,8 @@ static int declare(hze_build* b, void** impl) {
     double klin = 1.5 * s->k * sqrt(hze_real(b, P_DELTA0));
     s->c = 2.0 * hze_real(b, P_ZETA) * sqrt(mb * klin);
   }
-  int n;
-  const double* d = hze_records(b, P_DEFECTS, &n);
-  int curv = hze_bool(b, P_CURVATURE);
-  double rb = 0.5 * s->db;
-  for (int i = 0; i < n; i++) {
-    const double* r = d + i * D_NFIELD;
-    defect* df = &s->def[s->ndef++];
-    df->race = (int)r[D_RACE];
-    df->profile = (int)r[D_PROFILE];
-    df->ball = (int)r[D_BALL] - 1;
-    df->angle = r[D_ANGLE];
-    double w = r[D_WIDTH], hw = 0.5 * w;
-    double race_d = df->race == RACE_OUTER ? s->dm + s->db : df->race == RACE_INNER ? s->dm - s->db : s->db;
-    df->half = w / race_d;
-    /* the ball's sagitta over the chord; physics.md 3.4 (db/2, not H/2) */
-    double drop = hw < rb ? rb - sqrt(rb * rb - hw * hw) : rb;
-    if (curv && df->race != RACE_BALL) {
-      double R = 0.5 * race_d, sag = hw < R ? R - sqrt(R * R - hw * hw) : R;
-      drop += df->race == RACE_OUTER ? -sag : sag;
-    }
-    df->drop = fmin(r[D_DEPTH], fmax(drop, 0.0));
-  }
+  hzu_bearing_geometry g = {s->nb, s->db, s->dm, "ball"};
+  s->ndef = hzu_pits_build(b, P_DEFECTS, D_NFIELD, &g, hze_bool(b, P_CURVATURE), -1, 0.0, s->def);
   s->ci = hze_alloc(b, (size_t)s->nb, sizeof *s->ci);
   s->si = hze_alloc(b, (size_t)s->nb, sizeof *s->si);
   if (!s->ci || !s->si) return 1;
@@ -339,12 +287,6 @@ static void destroy(void* impl) {
 
 /* ---- per-ball kinematics ------------------------------------------------------------------- */
 
-static double wrap(double a) { return a - 2.0 * M_PI * floor((a + M_PI) / (2.0 * M_PI)); }
-
-static double shaft_angle(const bearing* s, const hze_eval* ev) {
-  return s->th >= 0 ? ev->q[s->th] : s->speed * ev->t;
-}
-
 /* what all balls share in one evaluation: shaft and outer-race angles and their difference (the
  * races' relative rotation, which the slip follows), cage angle and its cosine and sine, the
  * cage's and the balls' spin rates per shaft radian, the spin phase.  Per outer-race radian the
@@ -358,38 +300,17 @@ typedef struct cage_state {
  * derivative with respect to the shaft angle. */
 static double defect_drop(const bearing* s, int i, double phi, double dphi, const cage_state* cs,
                           double* dth) {
-  double th = cs->th;
   double sum = 0.0;
   *dth = 0.0;
   for (int k = 0; k < s->ndef; k++) {
-    const defect* d = &s->def[k];
-    double off[2], rate;
-    int noff = 1;
-    if (d->race == RACE_OUTER) {
-      off[0] = wrap(phi - d->angle - cs->tho);
-      rate = dphi;
-    } else if (d->race == RACE_INNER) {
-      off[0] = wrap(phi - d->angle - th);
-      rate = dphi - 1.0;
-    } else {
-      if (i != d->ball) continue;
-      double psi = cs->spin_th + d->angle; /* spin phase of the pit on the ball */
-      off[0] = wrap(psi);                    /* facing the outer race */
-      off[1] = wrap(psi - M_PI);             /* facing the inner race */
-      noff = 2;
-      rate = cs->spin_rate;
-    }
-    for (int j = 0; j < noff; j++) {
-      double x = off[j];
-      if (fabs(x) > d->half) continue;
-      if (d->profile == PROFILE_RECT) {
-        sum += d->drop;
-      } else {
-        double a = 0.5 * M_PI / d->half;
-        sum += d->drop * cos(a * x);
-        *dth -= d->drop * a * sin(a * x) * rate;
+    double off[2], rate, h, dh;
+    int noff = hzu_pit_offsets(&s->def[k], i, phi, dphi, cs->th, cs->tho, cs->spin_th,
+                               cs->spin_rate, off, &rate);
+    for (int j = 0; j < noff; j++)
+      if (hzu_pit_depth(&s->def[k], off[j], rate, &h, &dh)) {
+        sum += h;
+        *dth += dh;
       }
-    }
   }
   return sum;
 }
@@ -400,23 +321,22 @@ typedef struct ball {
   int loaded;
 } ball;
 
-static double loc(const double* x, int i) { return i >= 0 ? x[i] : 0.0; }
-
 /* the cage turns at cage * inner + (1 - cage) * outer (physics.md 13.3): by cage * rel from the
  * outer race */
 static void cage_at(const bearing* s, const hze_eval* ev, cage_state* k) {
-  k->th = shaft_angle(s, ev);
-  k->tho = s->tho >= 0 ? ev->q[s->tho] : 0.0;
-  k->rel = s->tho >= 0 ? k->th - k->tho : k->th;
-  double turn = s->tho >= 0 ? k->tho : 0.0; /* the outer race carries the cage with it */
+  int turns = s->r.tho >= 0;
+  k->th = hzu_races_shaft(&s->r, ev);
+  k->tho = hzu_races_outer(&s->r, ev);
+  k->rel = turns ? k->th - k->tho : k->th;
+  double turn = turns ? k->tho : 0.0; /* the outer race carries the cage with it */
   if (s->walk.n) { /* the cage lags and leads the kinematic angle by psi(theta) (physics.md 12.1) */
     double dpsi, psi = hzu_slip_eval(&s->walk, k->rel, &dpsi);
-    k->base = s->tho >= 0 ? s->cage * (k->rel + psi) + turn + s->phase : s->cage * (k->rel + psi) + s->phase;
+    k->base = turns ? s->cage * (k->rel + psi) + turn + s->phase : s->cage * (k->rel + psi) + s->phase;
     k->dphi = s->cage * (1.0 + dpsi);
     k->spin_th = s->spin * (k->rel + psi);
     k->spin_rate = s->spin * (1.0 + dpsi);
   } else {
-    k->base = s->tho >= 0 ? s->cage * k->rel + turn + s->phase : s->cage * k->rel + s->phase;
+    k->base = turns ? s->cage * k->rel + turn + s->phase : s->cage * k->rel + s->phase;
     k->dphi = s->cage;
     k->spin_th = s->spin * k->rel;
     k->spin_rate = s->spin;
@@ -445,8 +365,8 @@ static double ball_wander(const bearing* s, const cage_state* k, int i, ball* b,
 __attribute__((always_inline))
 #endif
 static inline void ball_state(const bearing* s, const hze_eval* ev, const cage_state* k, int i, ball* b) {
-  double dx = ev->q[s->xi] - loc(ev->q, s->xo), dy = ev->q[s->yi] - loc(ev->q, s->yo);
-  double dvx = ev->v[s->xi] - loc(ev->v, s->xo), dvy = ev->v[s->yi] - loc(ev->v, s->yo);
+  double dx, dy, dvx, dvy;
+  hzu_races_relative(&s->r, ev, &dx, &dy, &dvx, &dvy);
   double dd = 0, drop = 0;
   double phi = k->base + 2.0 * M_PI * i / s->nb;
   b->dphi = k->dphi;
@@ -482,18 +402,11 @@ static void forces(const void* impl, const hze_eval* ev, double* f, double* g) {
     fx += b.q * b.c;
     fy += b.q * b.s;
   }
-  f[s->xi] -= fx;
-  f[s->yi] -= fy;
-  if (s->xo >= 0) f[s->xo] += fx;
-  if (s->yo >= 0) f[s->yo] += fy;
+  hzu_races_push(&s->r, f, fx, fy);
 }
 
 static void jacobian(const void* impl, const hze_eval* ev, hze_jac* jac) {
   const bearing* s = impl;
-  const int n = s->nloc;
-  const int rows[4] = {s->xi, s->yi, s->xo, s->yo};
-  const double rsign[4] = {-1, -1, 1, 1};
-  const int cols[6] = {s->xi, s->yi, s->xo, s->yo, s->th, s->tho};
   cage_state k;
   cage_at(s, ev, &k);
   for (int i = 0; i < s->nb; i++) {
@@ -501,23 +414,9 @@ static void jacobian(const void* impl, const hze_eval* ev, hze_jac* jac) {
     ball_state(s, ev, &k, i, &b);
     if (!b.loaded) continue;
     double kq = 1.5 * s->k * sqrt(b.delta);
-    double dq[6] = {kq * b.c, kq * b.s, -kq * b.c, -kq * b.s,
-                    kq * b.ddelta_dth + s->c * b.drate_dth, kq * b.ddelta_dtho + s->c * b.drate_dtho};
-    double dv[6] = {s->c * b.c, s->c * b.s, -s->c * b.c, -s->c * b.s, 0.0, 0.0};
-    double dir[4] = {b.c, b.s, b.c, b.s};
-    double ddir[4] = {-b.s * b.dphi, b.c * b.dphi, -b.s * b.dphi, b.c * b.dphi};
-    double oc = 1.0 - b.dphi; /* d(ball angle) / d(outer race angle) */
-    double ddiro[4] = {-b.s * oc, b.c * oc, -b.s * oc, b.c * oc};
-    for (int r = 0; r < 4; r++) {
-      if (rows[r] < 0) continue;
-      double* jq = jac->dfdq + rows[r] * n;
-      double* jv = jac->dfdv + rows[r] * n;
-      for (int c = 0; c < 6; c++) {
-        if (cols[c] < 0) continue;
-        jq[cols[c]] += rsign[r] * (dir[r] * dq[c] + (c == 4 ? b.q * ddir[r] : c == 5 ? b.q * ddiro[r] : 0.0));
-        jv[cols[c]] += rsign[r] * dir[r] * dv[c];
-      }
-    }
+    hzu_load l = {b.c, b.s, b.dphi, b.q, kq, kq * b.ddelta_dth, kq * b.ddelta_dtho,
+                  b.drate_dth, b.drate_dtho};
+    hzu_races_jacobian(&s->r, s->c, &l, jac);
   }
 }
 
@@ -560,29 +459,14 @@ static double energy(const void* impl, const hze_eval* ev) {
 /* Characteristic frequencies at the run's mean shaft speed (physics.md 3.5). */
 static void metadata(const void* impl, const hze_eval* ev, hze_meta* m) {
   const bearing* s = impl;
-  double w = (s->th >= 0 ? ev->v[s->th] : s->speed) - (s->tho >= 0 ? ev->v[s->tho] : 0.0);
-  double fr = fabs(w) / (2 * M_PI), g = s->gamma;
-  hze_meta_real(m, "fr", fr, "Hz");
-  hze_meta_real(m, "FTF", 0.5 * fr * (1 - g), "Hz");
-  hze_meta_real(m, "BPFO", 0.5 * s->nb * fr * (1 - g), "Hz");
-  hze_meta_real(m, "BPFI", 0.5 * s->nb * fr * (1 + g), "Hz");
-  hze_meta_real(m, "BSF", s->dm * fr / (2 * s->db) * (1 - g * g), "Hz");
-  hze_meta_real(m, "2BSF", s->dm * fr / s->db * (1 - g * g), "Hz");
+  double w = (s->r.th >= 0 ? ev->v[s->r.th] : s->r.speed) - (s->r.tho >= 0 ? ev->v[s->r.tho] : 0.0);
+  hzu_bearing_geometry g = {s->nb, s->db, s->dm, "ball"};
+  hzu_bearing_frequencies(m, &g, s->gamma, w);
   hze_meta_real(m, "k_contact", s->k, "N/m^1.5");
   hze_meta_real(m, "c_contact", s->c, "N*s/m");
   if (s->slip > 0) hze_meta_real(m, "slip", s->slip, "");
   if (s->jitter > 0) hze_meta_real(m, "ball_jitter", s->jitter, "rad");
-  static const char* races[] = {"outer", "inner", "ball"};
-  static const char* profiles[] = {"rect", "halfsine"};
-  char buf[512] = "";
-  for (int k = 0; k < s->ndef; k++) {
-    char one[128];
-    snprintf(one, sizeof one, "%s%s width-angle %.4g deg, drop %.4g um, at %.4g deg, %s", k ? "; " : "",
-             races[s->def[k].race], 2 * s->def[k].half * 180 / M_PI, s->def[k].drop * 1e6,
-             s->def[k].angle * 180 / M_PI, profiles[s->def[k].profile]);
-    strncat(buf, one, sizeof buf - strlen(buf) - 1);
-  }
-  hze_meta_text(m, "defects", s->ndef ? buf : "none");
+  hzu_pits_describe(m, s->def, s->ndef, "ball");
 }
 
 const hze_type hze_ball_bearing_type = {

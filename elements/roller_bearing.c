@@ -31,25 +31,30 @@
  */
 #include <math.h>
 #include <stdint.h>
-#include <stdio.h>
 #include <stdlib.h>
-#include <string.h>
 
 #include "hertz_element.h"
+#include "rolling_bearing.h"
 
-#define MAX_DEFECTS 16
 #define SLIP_CAGE_TERMS 16  /* sinusoids in the cage's phase jitter */
 #define SLIP_ROLLER_TERMS 4 /* sinusoids in each roller's jitter in its pocket */
 
-enum { D_RACE, D_WIDTH, D_DEPTH, D_ANGLE, D_PROFILE, D_ROLLER, D_LENGTH, D_NFIELD };
-/* "ball" is accepted for "roller", so a model can switch bearing type without renaming faults */
-enum { RACE_OUTER, RACE_INNER, RACE_ROLLER, RACE_BALL_ALIAS };
-enum { PROFILE_RECT, PROFILE_HALFSINE };
+enum {
+  D_RACE = HZU_PIT_RACE,
+  D_WIDTH = HZU_PIT_WIDTH,
+  D_DEPTH = HZU_PIT_DEPTH,
+  D_ANGLE = HZU_PIT_ANGLE,
+  D_PROFILE = HZU_PIT_PROFILE,
+  D_ROLLER = HZU_PIT_WHICH,
+  D_LENGTH,
+  D_NFIELD
+};
 enum { STIFF_PALMGREN, STIFF_GIVEN };
 
 static const hze_param defect_fields[D_NFIELD] = {
     [D_RACE] = {"race", HZE_ENUM, "", 0, 0, 0, HZE_REQUIRED, "outer|inner|roller|ball",
-                "where the pit is (ball: the same as roller)", NULL, 0},
+                "where the pit is (ball: the same as roller, so a model can switch bearing type "
+                "without renaming its faults)", NULL, 0},
     [D_WIDTH] = {"width", HZE_REAL, "m", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL,
                  "circumferential width Wd", NULL, 0},
     [D_DEPTH] = {"depth", HZE_REAL, "m", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL,
@@ -141,14 +146,6 @@ static const hze_param params[NPARAM] = {
                        "omitted: the outer race does not turn", NULL, 0},
 };
 
-typedef struct defect {
-  int race, profile, roller;
-  double half; /* angular half-width on the race (or roller) */
-  double frac; /* the part of the roller's length over the pit, (0, 1] */
-  double drop; /* Delta, m */
-  double angle;
-} defect;
-
 /* A band-limited phase jitter: sum_k a_k sin(nu_k theta + psi_k), theta the shaft angle. */
 typedef struct jitter {
   int n;
@@ -158,18 +155,16 @@ typedef struct jitter {
 } jitter;
 
 typedef struct bearing {
-  int xi, yi, xo, yo, th; /* local DOFs; xo/yo HZE_GROUND, th -1 when absent */
-  int tho;                /* outer race rotation (a planet bearing, physics.md 13.3), -1: none */
-  int nloc;
+  hzu_races r;
   int nr, clip;
   double dr, lr, dm, gamma, half_clear;
   double cage; /* omega_cage / omega_shaft */
   double spin; /* roller spin relative to the cage per shaft radian, (dm/2D)(1 - gamma^2) */
-  double k, c, phase, speed;
+  double k, c, phase;
   double k1; /* one race contact (metadata) */
   double slip;
   int ndef;
-  defect def[MAX_DEFECTS];
+  hzu_pit def[HZU_MAX_PITS];
   double* ci; /* (nr) cos and sin of 2 pi i / Z */
   double* si;
   double* slip_tab; /* 3 SLIP_CAGE_TERMS (a, nu, psi) + nr 2 SLIP_ROLLER_TERMS (A, B); NULL if no
@@ -283,11 +278,6 @@ static int slip_build(hze_build* b, bearing* s) {
 
 /* ---- declare ------------------------------------------------------------------------------ */
 
-static int race_kind(double r) {
-  int race = (int)r;
-  return race == RACE_BALL_ALIAS ? RACE_ROLLER : race;
-}
-
 static int check(hze_build* b) {
   double dr = hze_real(b, P_DR), dm = hze_real(b, P_DM);
   if (!(dr < dm))
@@ -298,41 +288,15 @@ static int check(hze_build* b) {
                     M_PI * dm);
   if (hze_enum(b, P_METHOD) == STIFF_GIVEN && !hze_is_set(b, P_K))
     return hze_fail(b, P_K, "is required when stiffness = \"given\"");
-  int n;
-  const double* d = hze_records(b, P_DEFECTS, &n);
-  if (n > MAX_DEFECTS) return hze_fail(b, P_DEFECTS, "at most %d defects, got %d", MAX_DEFECTS, n);
-  for (int i = 0; i < n; i++) {
-    const double* r = d + i * D_NFIELD;
-    int race = race_kind(r[D_RACE]);
-    double circ = M_PI * (race == RACE_OUTER ? dm + dr : race == RACE_INNER ? dm - dr : dr);
-    if (r[D_WIDTH] >= circ)
-      return hze_fail(b, P_DEFECTS,
-                      "defect %d: width %g m is not smaller than the %s circumference %g m", i + 1,
-                      r[D_WIDTH], race == RACE_ROLLER ? "roller" : "race", circ);
-    if (race == RACE_ROLLER && r[D_ROLLER] > nr)
-      return hze_fail(b, P_DEFECTS, "defect %d: roller %d, but the bearing has %d rollers", i + 1,
-                      (int)r[D_ROLLER], nr);
-  }
-  return 0;
+  hzu_bearing_geometry g = {nr, dr, dm, "roller"};
+  return hzu_pits_check(b, P_DEFECTS, D_NFIELD, &g);
 }
 
 static int declare(hze_build* b, void** impl) {
   bearing* s = calloc(1, sizeof *s);
   if (!s) return hze_fail(b, -1, "out of memory");
   *impl = s;
-  s->xi = hze_bind_dof(b, P_INNER, "x", HZE_FORCED);
-  s->yi = hze_bind_dof(b, P_INNER, "y", HZE_FORCED);
-  s->xo = hze_bind_dof(b, P_OUTER, "x", HZE_FORCED);
-  s->yo = hze_bind_dof(b, P_OUTER, "y", HZE_FORCED);
-  s->th = hze_bind_dof(b, P_SHAFT, NULL, HZE_READ);
-  s->tho = hze_bind_dof(b, P_OUTER_SHAFT, NULL, HZE_READ);
-  if (s->xi < 0 || s->yi < 0 || s->xo == -2 || s->yo == -2 || s->th == -2 || s->tho == -2) return 1;
-  if (s->tho >= 0 && hze_dof_kind_of(b, s->tho) != HZE_ANGLE)
-    return hze_fail(b, P_OUTER_SHAFT, "must be a rotation");
-  s->tho = s->tho >= 0 ? s->tho : -1;
-  if (s->th >= 0 && hze_dof_kind_of(b, s->th) != HZE_ANGLE)
-    return hze_fail(b, P_SHAFT, "must be a rotation");
-  s->nloc = 2 + (s->xo >= 0) + (s->yo >= 0) + (s->th >= 0) + (s->tho >= 0);
+  if (hzu_races_bind(b, &s->r, P_INNER, P_OUTER, P_SHAFT, P_OUTER_SHAFT, P_SPEED)) return 1;
   s->nr = hze_int(b, P_NR);
   s->dr = hze_real(b, P_DR);
   s->lr = hze_real(b, P_LR);
@@ -342,7 +306,6 @@ static int declare(hze_build* b, void** impl) {
   s->cage = 0.5 * (1 - s->gamma);
   s->spin = (s->dm / (2 * s->dr)) * (1 - s->gamma * s->gamma);
   s->phase = hze_real(b, P_PHASE);
-  s->speed = hze_real(b, P_SPEED);
   s->clip = hze_bool(b, P_CLIP);
   double k1;
   double kpal = hze_roller_bearing_stiffness(s->lr, hze_real(b, P_E), hze_real(b, P_NU), &k1);
@@ -360,31 +323,9 @@ static int declare(hze_build* b, void** impl) {
     double klin = (10.0 / 9.0) * s->k * pow(hze_real(b, P_DELTA0), 1.0 / 9.0);
     s->c = 2.0 * hze_real(b, P_ZETA) * sqrt(mr * klin);
   }
-  int n;
-  const double* d = hze_records(b, P_DEFECTS, &n);
-  int curv = hze_bool(b, P_CURVATURE);
-  double rr = 0.5 * s->dr;
-  for (int i = 0; i < n; i++) {
-    const double* r = d + i * D_NFIELD;
-    defect* df = &s->def[s->ndef++];
-    df->race = race_kind(r[D_RACE]);
-    df->profile = (int)r[D_PROFILE];
-    df->roller = (int)r[D_ROLLER] - 1;
-    df->angle = r[D_ANGLE];
-    df->frac = r[D_LENGTH] > 0 && r[D_LENGTH] < s->lr ? r[D_LENGTH] / s->lr : 1.0;
-    double w = r[D_WIDTH], hw = 0.5 * w;
-    double race_d = df->race == RACE_OUTER   ? s->dm + s->dr
-                    : df->race == RACE_INNER ? s->dm - s->dr
-                                             : s->dr;
-    df->half = w / race_d;
-    /* the roller's sagitta over the chord (physics.md 10.3) */
-    double drop = hw < rr ? rr - sqrt(rr * rr - hw * hw) : rr;
-    if (curv && df->race != RACE_ROLLER) {
-      double R = 0.5 * race_d, sag = hw < R ? R - sqrt(R * R - hw * hw) : R;
-      drop += df->race == RACE_OUTER ? -sag : sag;
-    }
-    df->drop = fmin(r[D_DEPTH], fmax(drop, 0.0));
-  }
+  hzu_bearing_geometry g = {s->nr, s->dr, s->dm, "roller"};
+  s->ndef = hzu_pits_build(b, P_DEFECTS, D_NFIELD, &g, hze_bool(b, P_CURVATURE), D_LENGTH, s->lr,
+                           s->def);
   s->ci = hze_alloc(b, (size_t)s->nr, sizeof *s->ci);
   s->si = hze_alloc(b, (size_t)s->nr, sizeof *s->si);
   if (!s->ci || !s->si) return 1;
@@ -414,12 +355,6 @@ static void destroy(void* impl) {
 
 /* ---- per-roller kinematics ------------------------------------------------------------------ */
 
-static double wrap(double a) { return a - 2.0 * M_PI * floor((a + M_PI) / (2.0 * M_PI)); }
-
-static double shaft_angle(const bearing* s, const hze_eval* ev) {
-  return s->th >= 0 ? ev->q[s->th] : s->speed * ev->t;
-}
-
 /* what all rollers share in one evaluation */
 typedef struct cage_state {
   double th;              /* shaft angle */
@@ -436,9 +371,9 @@ typedef struct cage_state {
  * (physics.md 13.3).  Per outer-race radian the cage turns by 1 - rate and the spin by
  * -spin_rate: d/d tho of a defect's drop is minus its d/d th. */
 static void cage_at(const bearing* s, const hze_eval* ev, cage_state* k, int rates) {
-  k->th = shaft_angle(s, ev);
-  k->tho = s->tho >= 0 ? ev->q[s->tho] : 0.0;
-  k->rel = s->tho >= 0 ? k->th - k->tho : k->th;
+  k->th = hzu_races_shaft(&s->r, ev);
+  k->tho = hzu_races_outer(&s->r, ev);
+  k->rel = s->r.tho >= 0 ? k->th - k->tho : k->th;
   k->rates = rates;
   double j = 0.0, dj = 0.0;
   if (s->slip > 0) {
@@ -448,7 +383,7 @@ static void cage_at(const bearing* s, const hze_eval* ev, cage_state* k, int rat
       k->rcos[m] = cos(2.0 * M_PI * s->roller_nu[m] * k->rel);
     }
   }
-  k->base = s->tho >= 0 ? s->cage * k->rel + j + k->tho + s->phase : s->cage * k->rel + j + s->phase;
+  k->base = s->r.tho >= 0 ? s->cage * k->rel + j + k->tho + s->phase : s->cage * k->rel + j + s->phase;
   k->rate = s->cage + dj;
   /* the rollers roll on the outer race with the cage: their spin follows the cage's jitter */
   k->spin = s->spin * (k->rel + j / s->cage);
@@ -463,7 +398,7 @@ static void cage_at(const bearing* s, const hze_eval* ev, cage_state* k, int rat
  * extra drop and derivative go to p (at most 2 per defect). */
 typedef struct slices {
   int n;
-  double w[2 * MAX_DEFECTS], drop[2 * MAX_DEFECTS], ddth[2 * MAX_DEFECTS];
+  double w[2 * HZU_MAX_PITS], drop[2 * HZU_MAX_PITS], ddth[2 * HZU_MAX_PITS];
 } slices;
 
 static double defect_drop(const bearing* s, const cage_state* k, int i, double phi, double rate,
@@ -472,33 +407,11 @@ static double defect_drop(const bearing* s, const cage_state* k, int i, double p
   *dth = 0.0;
   p->n = 0;
   for (int m = 0; m < s->ndef; m++) {
-    const defect* d = &s->def[m];
-    double off[2], r;
-    int noff = 1;
-    if (d->race == RACE_OUTER) {
-      off[0] = wrap(phi - d->angle - k->tho);
-      r = rate;
-    } else if (d->race == RACE_INNER) {
-      off[0] = wrap(phi - d->angle - k->th);
-      r = rate - 1.0;
-    } else {
-      if (i != d->roller) continue;
-      double psi = k->spin + d->angle; /* spin phase of the pit on the roller */
-      off[0] = wrap(psi);              /* facing the outer race */
-      off[1] = wrap(psi - M_PI);       /* facing the inner race */
-      noff = 2;
-      r = k->spin_rate;
-    }
+    const hzu_pit* d = &s->def[m];
+    double off[2], r, h, dh;
+    int noff = hzu_pit_offsets(d, i, phi, rate, k->th, k->tho, k->spin, k->spin_rate, off, &r);
     for (int j = 0; j < noff; j++) {
-      double x = off[j], h, dh = 0.0;
-      if (fabs(x) > d->half) continue;
-      if (d->profile == PROFILE_RECT) {
-        h = d->drop;
-      } else {
-        double a = 0.5 * M_PI / d->half;
-        h = d->drop * cos(a * x);
-        dh = -d->drop * a * sin(a * x) * r;
-      }
+      if (!hzu_pit_depth(d, off[j], r, &h, &dh)) continue;
       if (d->frac >= 1.0) {
         sum += h;
         *dth += dh;
@@ -530,12 +443,10 @@ static double slice_load(double K, double w, double delta, double* dq) {
   return K * w * delta * r9;
 }
 
-static double loc(const double* x, int i) { return i >= 0 ? x[i] : 0.0; }
-
 static void roller_state(const bearing* s, const hze_eval* ev, const cage_state* k, int i,
                          roller* b) {
-  double dx = ev->q[s->xi] - loc(ev->q, s->xo), dy = ev->q[s->yi] - loc(ev->q, s->yo);
-  double dvx = ev->v[s->xi] - loc(ev->v, s->xo), dvy = ev->v[s->yi] - loc(ev->v, s->yo);
+  double dx, dy, dvx, dvy;
+  hzu_races_relative(&s->r, ev, &dx, &dy, &dvx, &dvy);
   double phi_off = 2.0 * M_PI * i / s->nr;
   b->c = k->c0 * s->ci[i] - k->s0 * s->si[i]; /* cos(base + 2 pi i / Z) */
   b->s = k->s0 * s->ci[i] + k->c0 * s->si[i];
@@ -602,42 +513,19 @@ static void forces(const void* impl, const hze_eval* ev, double* f, double* g) {
     fx += b.q * b.c;
     fy += b.q * b.s;
   }
-  f[s->xi] -= fx;
-  f[s->yi] -= fy;
-  if (s->xo >= 0) f[s->xo] += fx;
-  if (s->yo >= 0) f[s->yo] += fy;
+  hzu_races_push(&s->r, f, fx, fy);
 }
 
 static void jacobian(const void* impl, const hze_eval* ev, hze_jac* jac) {
   const bearing* s = impl;
-  const int n = s->nloc;
-  const int rows[4] = {s->xi, s->yi, s->xo, s->yo};
-  const double rsign[4] = {-1, -1, 1, 1};
-  const int cols[6] = {s->xi, s->yi, s->xo, s->yo, s->th, s->tho};
   cage_state k;
   cage_at(s, ev, &k, 1);
   for (int i = 0; i < s->nr; i++) {
     roller b;
     roller_state(s, ev, &k, i, &b);
     if (!b.loaded) continue;
-    double kq = b.kq;
-    double dq[6] = {kq * b.c, kq * b.s, -kq * b.c, -kq * b.s, b.kth + s->c * b.dvel_dth,
-                    b.ktho + s->c * b.dvel_dtho};
-    double dv[6] = {s->c * b.c, s->c * b.s, -s->c * b.c, -s->c * b.s, 0.0, 0.0};
-    double dir[4] = {b.c, b.s, b.c, b.s};
-    double ddir[4] = {-b.s * b.rate, b.c * b.rate, -b.s * b.rate, b.c * b.rate};
-    double oc = 1.0 - b.rate; /* d(roller angle) / d(outer race angle) */
-    double ddiro[4] = {-b.s * oc, b.c * oc, -b.s * oc, b.c * oc};
-    for (int r = 0; r < 4; r++) {
-      if (rows[r] < 0) continue;
-      double* jq = jac->dfdq + rows[r] * n;
-      double* jv = jac->dfdv + rows[r] * n;
-      for (int c = 0; c < 6; c++) {
-        if (cols[c] < 0) continue;
-        jq[cols[c]] += rsign[r] * (dir[r] * dq[c] + (c == 4 ? b.q * ddir[r] : c == 5 ? b.q * ddiro[r] : 0.0));
-        jv[cols[c]] += rsign[r] * dir[r] * dv[c];
-      }
-    }
+    hzu_load l = {b.c, b.s, b.rate, b.q, b.kq, b.kth, b.ktho, b.dvel_dth, b.dvel_dtho};
+    hzu_races_jacobian(&s->r, s->c, &l, jac);
   }
 }
 
@@ -682,29 +570,14 @@ static double energy(const void* impl, const hze_eval* ev) {
  * as 3.5 with a zero contact angle). */
 static void metadata(const void* impl, const hze_eval* ev, hze_meta* m) {
   const bearing* s = impl;
-  double w = (s->th >= 0 ? ev->v[s->th] : s->speed) - (s->tho >= 0 ? ev->v[s->tho] : 0.0);
-  double fr = fabs(w) / (2 * M_PI), g = s->gamma;
-  hze_meta_real(m, "fr", fr, "Hz");
-  hze_meta_real(m, "FTF", 0.5 * fr * (1 - g), "Hz");
-  hze_meta_real(m, "BPFO", 0.5 * s->nr * fr * (1 - g), "Hz");
-  hze_meta_real(m, "BPFI", 0.5 * s->nr * fr * (1 + g), "Hz");
-  hze_meta_real(m, "BSF", s->dm * fr / (2 * s->dr) * (1 - g * g), "Hz");
-  hze_meta_real(m, "2BSF", s->dm * fr / s->dr * (1 - g * g), "Hz");
+  double w = (s->r.th >= 0 ? ev->v[s->r.th] : s->r.speed) - (s->r.tho >= 0 ? ev->v[s->r.tho] : 0.0);
+  hzu_bearing_geometry g = {s->nr, s->dr, s->dm, "roller"};
+  hzu_bearing_frequencies(m, &g, s->gamma, w);
   hze_meta_real(m, "k_contact", s->k, "N/m^(10/9)");
   hze_meta_real(m, "k_race_contact", s->k1, "N/m^(10/9)");
   hze_meta_real(m, "c_contact", s->c, "N*s/m");
   hze_meta_real(m, "slip", s->slip, "");
-  static const char* races[] = {"outer", "inner", "roller"};
-  static const char* profiles[] = {"rect", "halfsine"};
-  char buf[512] = "";
-  for (int k = 0; k < s->ndef; k++) {
-    char one[128];
-    snprintf(one, sizeof one, "%s%s width-angle %.4g deg, drop %.4g um, at %.4g deg, %s",
-             k ? "; " : "", races[s->def[k].race], 2 * s->def[k].half * 180 / M_PI,
-             s->def[k].drop * 1e6, s->def[k].angle * 180 / M_PI, profiles[s->def[k].profile]);
-    strncat(buf, one, sizeof buf - strlen(buf) - 1);
-  }
-  hze_meta_text(m, "defects", s->ndef ? buf : "none");
+  hzu_pits_describe(m, s->def, s->ndef, "roller");
 }
 
 const hze_type hze_roller_bearing_type = {
