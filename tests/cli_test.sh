@@ -37,7 +37,7 @@ expect_error "missing parameter" 1 "missing_param.lua:3: element 'spring_1' (spr
 expect_error "negative mass" 1 "negative_mass.lua:2: element 'm' (body): parameter 'mass' must be in [0, inf] kg, got -1" -- run "$BAD/negative_mass.lua" $O
 expect_error "zero stiffness" 1 "zero_stiffness.lua:3: element 's1' (spring): parameter 'k' must be in (0, inf] N/m, got 0" -- run "$BAD/zero_stiffness.lua" $O
 expect_error "dangling DOF" 1 "dangling.lua:3: element 's1' (spring): parameter 'b': no DOF named 'm3.x'" -- run "$BAD/dangling.lua" $O
-expect_error "unknown --set name" 1 "--set stiffness: the model declares no parameter 'stiffness' (it has: mass, k, c, x0_mm)" -- run "$SRC/models/examples/two_mass.lua" --set stiffness=3 $O
+expect_error "unknown --set name" 1 "set stiffness: the model declares no parameter 'stiffness' (it has: mass, k, c, x0_mm)" -- run "$SRC/models/examples/two_mass.lua" --set stiffness=3 $O
 expect_error "non-numeric --set" 1 "param 'k' expects a number in N/m, got 'stiff'" -- run "$SRC/models/examples/two_mass.lua" --set k=stiff $O
 expect_error "out-of-range --set" 1 "param 'mass' = -2 is out of range [0, inf] kg" -- run "$SRC/models/examples/two_mass.lua" --set mass=-2 $O
 expect_error "os.execute refused" 1 "os_execute.lua:2: 'os' is not available: model files run in a sandbox" -- run "$BAD/os_execute.lua" $O
@@ -50,7 +50,7 @@ expect_error "missing model file" 3 "cannot open model file" -- run "$work/nope.
 expect_error "bad --out format" 1 "unknown format (use .csv or .npy)" -- run "$SRC/models/examples/two_mass.lua" --out "$work/out.txt"
 expect_error "unknown flag" 1 "unknown argument '--frobnicate'" -- run "$SRC/models/examples/two_mass.lua" --frobnicate
 expect_error "bad --solver" 1 "--solver must be cvode, ida or erk" -- run "$SRC/models/examples/two_mass.lua" --solver rk4 $O
-expect_error "constraint needs ida" 1 "use --solver ida" -- run "$SRC/tests/models/drive_ida.lua" $O
+expect_error "constraint needs ida" 1 "use solver ida" -- run "$SRC/tests/models/drive_ida.lua" $O
 expect_error "too much work" 2 "too much work" -- run "$SRC/models/examples/two_mass.lua" --max-steps 3 $O
 
 # blow-up message names the time

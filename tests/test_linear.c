@@ -134,7 +134,7 @@ static void test_prescribed_speed(void) {
   hz_error err = {0};
   hz_data* d = hz_data_new(m, &err);
   int rc = hz_run(m, d, &oc, NULL, NULL, &err);
-  CHECK(rc == HZ_ERR_INPUT && strstr(err.msg, "use --solver ida") && strstr(err.msg, "'drive'"),
+  CHECK(rc == HZ_ERR_INPUT && strstr(err.msg, "use solver ida") && strstr(err.msg, "'drive'"),
         "cvode on a constrained model: rc %d, '%s'", rc, err.msg);
   hz_data_free(d);
   hz_model_free(m);

@@ -39,7 +39,7 @@ int main(void) {
   hz_options o;
   hz_options_default(&o, m);
   o.solver = HZ_ERK;
-  CHECK(hz_run(m, d, &o, NULL, NULL, &err) == HZ_ERR_INPUT && strstr(err.msg, "use --solver ida"),
+  CHECK(hz_run(m, d, &o, NULL, NULL, &err) == HZ_ERR_INPUT && strstr(err.msg, "use solver ida"),
         "erk on a constrained model: %s", err.msg);
   err = (hz_error){0}; /* an hz_error keeps its first message */
   o.solver = (hz_solver)9;

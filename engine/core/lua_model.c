@@ -1125,7 +1125,7 @@ hz_spec* hz_load_lua(const char* path, const hz_override* sets, int nset, hz_err
     if (!ld.used[i]) {
       char* known = hzu_name_list_of(ld.spec->param, ld.spec->nparam, sizeof *ld.spec->param,
                                      offsetof(hz_model_param, name));
-      hzu_error(err, HZ_ERR_INPUT, "--set %s: the model declares no parameter '%s' (it has: %s)",
+      hzu_error(err, HZ_ERR_INPUT, "set %s: the model declares no parameter '%s' (it has: %s)",
                 sets[i].name, sets[i].name, known && *known ? known : "none");
       free(known);
       goto fail;

@@ -95,7 +95,7 @@ void hz_explain_failure(const hz_model* m, hz_data* d, const char* solver, int f
    * CV_CONV_FAILURE (and the IDA_ / ARK_ equivalents, same values) */
   const char* why = "the integrator failed";
   switch (flag) {
-    case -1: why = "too much work (raise --max-steps, or the model is too stiff or blew up)"; break;
+    case -1: why = "too much work (raise max_steps, or the model is too stiff or blew up)"; break;
     case -2: why = "the requested accuracy could not be reached"; break;
     case -3: why = "repeated error-test failures (a discontinuity or a blow-up)"; break;
     case -4: why = "the Newton iteration did not converge"; break;
@@ -202,7 +202,7 @@ int hz_options_check(const hz_model* m, const hz_options* o, hz_error* err) {
     long dmb = hzu_limit(HZU_LIM_DENSE_MB);
     if (bytes > (double)dmb * 1048576.0)
       return hzu_error(err, HZ_ERR_INPUT, "a dense Jacobian of %d states needs %.4g MiB, above the "
-                       "limit of %ld MiB (use --linsol klu, or raise it with %s)", m->nstate,
+                       "limit of %ld MiB (use linsol klu, or raise it with %s)", m->nstate,
                        bytes / 1048576.0, dmb, hzu_limit_env(HZU_LIM_DENSE_MB));
   }
   return 0;
@@ -232,7 +232,7 @@ int hz_run(const hz_model* m, hz_data* d, const hz_options* o, hz_sample_fn fn, 
     for (int i = hz_solver_count() - 1; i >= 0; i--)
       if (hz_solver_flags((hz_solver)i) & HZ_SOLVER_CONSTRAINTS) alt = hz_solver_name((hz_solver)i);
     return hzu_error(err, HZ_ERR_INPUT,
-                     "the model has %d algebraic constraint(s) (element '%s'): use --solver %s",
+                     "the model has %d algebraic constraint(s) (element '%s'): use solver %s",
                      m->ncon, m->elem_name[e], alt);
   }
   memset(&d->stats, 0, sizeof d->stats);

@@ -46,7 +46,7 @@ BAD = [
     (TWO_MASS, {"mass": -1}, ["mass=-1"],
      "models/examples/two_mass.lua:9: param 'mass' = -1 is out of range [0, inf] kg", 9),
     (TWO_MASS, {"foo": 1}, ["foo=1"],
-     "--set foo: the model declares no parameter 'foo' (it has: mass, k, c, x0_mm)", None),
+     "set foo: the model declares no parameter 'foo' (it has: mass, k, c, x0_mm)", None),
     (GEARBOX, {"defect": "bad"}, ["defect=bad"],
      "models/gearbox_24dof.lua:%d: param 'defect' must be one of none|outer|inner|ball, got 'bad'"
      % GEARBOX_DEFECT_LINE, GEARBOX_DEFECT_LINE),
