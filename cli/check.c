@@ -17,7 +17,10 @@ static const char* CHECK_HELP =
     "simulation{start = \"static\"}, else the initial values), or with --at S at the state the\n"
     "model reaches after S seconds (contacts loaded, shafts turned).  Fails when that\n"
     "difference exceeds --tol (default 1e-4) or when a finite-difference entry lies outside the\n"
-    "declared pattern; the elements behind the worst entry are listed with their shares.\n";
+    "declared pattern; the elements behind the worst entry are listed with their shares.\n"
+    "Where contacts sit exactly at their edge (a kink of the force), the differences converge\n"
+    "only slowly: they are extrapolated to their limit, and the entries are counted as kinks\n"
+    "with the order of that convergence (h^0.5 for ball contacts, h^(1/9) for rollers).\n";
 
 static void print_share(void* user, int e, double analytic, double fd) {
   const hz_model* m = user;
@@ -115,6 +118,11 @@ int hz_cmd_check(int argc, char** argv) {
            hz_state_name(m, rep.worst_col, cn, sizeof cn), rep.worst_analytic, rep.worst_fd);
   else
     printf("fd check    worst relative difference 0\n");
+  if (rep.slow)
+    printf("kinks       %d entr%s where the force is not smooth (a contact exactly at its edge): the "
+           "differences converge to the analytic value like h^%.2f, e.g. d %s / d %s\n",
+           rep.slow, rep.slow == 1 ? "y" : "ies", rep.slow_order,
+           hz_state_name(m, rep.slow_row, rn, sizeof rn), hz_state_name(m, rep.slow_col, cn, sizeof cn));
   if (rep.missing) {
     printf("pattern     %d entries outside the declared pattern, e.g. d %s / d %s = %.3g\n",
            rep.missing, hz_state_name(m, rep.missing_row, rn, sizeof rn),

@@ -366,6 +366,12 @@ typedef struct hz_jac_report {
   double missing_value;
   int groups;         /* column groups perturbed together (Curtis–Powell–Reid colouring) */
   double worst_analytic, worst_fd; /* the two values at the worst entry */
+  /* entries where the force has a kink at (t, y), a contact exactly at its edge: no difference
+   * matches the analytic value, but the central differences converge to it as the step shrinks
+   * (error ~ h^order), and their extrapolated limit is compared.  slow_row/col: the slowest. */
+  int slow;
+  int slow_row, slow_col;
+  double slow_order;
 } hz_jac_report;
 int hz_jac_check(const hz_model* m, hz_data* d, double t, const double* y, hz_jac_report* rep);
 /* Which elements make up one entry (row: a velocity state, col: a displacement or velocity

@@ -200,6 +200,15 @@ for f in "$SRC"/models/*.lua "$SRC"/models/examples/*.lua; do
   if [ $rc -eq 0 ] && [ -n "$worst" ]; then ok "check $(basename "$f"): worst $worst"
   else bad "check $(basename "$f"): rc $rc, $(grep -E 'fd check|element |error' <<<"$out" | tr '\n' ' ')"; fi
 done
+# a journal centred in a bearing without clearance: every contact at its edge, where the force
+# goes as delta^1.5 (ball) or delta^(10/9) (roller) and the differences converge to the analytic
+# 0 only as h^0.5 or h^(1/9); the check passes on their limit and names the kink's order
+for pair in "bearing_static:0.50" "roller_static:0.11"; do
+  out=$("$HERTZ" check "$SRC/tests/models/${pair%%:*}.lua" 2>&1); rc=$?
+  if [ $rc -eq 0 ] && grep -qE "^kinks       [0-9]+ entries where the force is not smooth \(a contact exactly at its edge\): the differences converge to the analytic value like h\^${pair##*:}, e.g. d v\[journal\.[xy]\] / d q\[journal\.[xy]\]$" <<<"$out"; then
+    ok "check ${pair%%:*}: contacts at their edge pass as kinks of order h^${pair##*:}"
+  else bad "check ${pair%%:*} at the contact edge: rc $rc, $(grep -E 'fd check|kinks|error' <<<"$out" | tr '\n' ' ')"; fi
+done
 # a static start that fails: the check falls back to the initial values and says why
 cat >"$work/free_static.lua" <<'EOF'
 model "free_static"

@@ -29,8 +29,9 @@ engine/dataset/sweep.c@s/appears twice in set/APPEARS TWICE/@hostile@duplicate s
 engine/dataset/measure.c@s/m->snr_db \/ 20\.0/m->snr_db \/ 10.0/@test_measure|sweep@noise sigma from snr_db/10
 elements/ball_bearing.c@s/b->delta \* sqrt\(b->delta\)/b->delta * pow(b->delta, 0.4)/@test_ball_bearing@Hertz exponent 1.4
 elements/ball_bearing.c@s/double kq = 1\.5 \* s->k/double kq = 1.4 * s->k/@test_ball_bearing@contact Jacobian
-elements/ball_bearing.c@s/"BPFO", 0\.5 \* s->nb/"BPFO", 0.52 * s->nb/@test_ball_bearing|test_metadata@BPFO frequency
-elements/ball_bearing.c@s/"BSF", s->dm \* fr \/ \(2 \* s->db\)/"BSF", s->dm * fr \/ s->db/@test_ball_bearing|test_metadata@BSF frequency
+elements/rolling_bearing.c@s/"BPFO", 0\.5 \* g->n/"BPFO", 0.52 * g->n/@test_ball_bearing|test_roller_bearing|test_metadata@BPFO frequency
+elements/rolling_bearing.c@s/"BSF", g->dm \* fr \/ \(2 \* g->d\)/"BSF", g->dm * fr \/ g->d/@test_ball_bearing|test_roller_bearing|test_metadata@BSF frequency
+engine/solve/jaccheck.c@s/d1 \* q \/ \(1\.0 - q\)/d1 * q/@test_jacobian@Jacobian check: kink limit extrapolated one term short
 elements/gear_mesh.c@s/double kh = M_PI \* u->E \* weff \/ \(4/double kh = 1.1 * M_PI * u->E * weff \/ (4/@test_gear_mesh|test_metadata@Hertzian mesh stiffness +10 %
 elements/gear_mesh.c@s/"GMF", s->t\[0\]\.z \* fp/"GMF", s->t[1].z * fp/@test_gear_mesh|test_metadata@GMF with the gear's teeth
 elements/gear_mesh.c@s/H\[L_TC\]\[L_TC\] = -\(c\.lever\[0\] \* c\.n\[0\] \+ c\.lever\[1\] \* c\.n\[1\]\);/H[L_TC][L_TC] = 0;/@^cli$@carried mesh: geometric stiffness of the turning line

@@ -83,6 +83,73 @@ static void checker_catches_a_wrong_jacobian(void) {
   hz_model_free(m);
 }
 
+/* A body between two Hertzian contacts with ground, one on each side and both just touching:
+ * f = -K sign(q) |q|^1.5.  At q = 0 its derivative is 0, which central and one-sided differences
+ * alike reach only like h^0.5 (about -K sqrt(h) = -1e5 at the check's step):
+ * the checker must accept the right entry by extrapolating, name the kink with its order, and
+ * still refuse an entry that is wrong, even by a small part of those differences. */
+static double kink_error; /* added to the analytic entry: 0 is right */
+typedef struct kink {
+  int a;
+} kink;
+static int kink_declare(hze_build* b, void** impl) {
+  kink* s = calloc(1, sizeof *s);
+  s->a = hze_bind_dof(b, 0, NULL, HZE_FORCED);
+  *impl = s;
+  return s->a < 0;
+}
+static void kink_forces(const void* impl, const hze_eval* ev, double* f, double* g) {
+  (void)g;
+  const kink* s = impl;
+  double q = ev->q[s->a];
+  f[s->a] -= 1e10 * q * sqrt(fabs(q));
+}
+static void kink_jacobian(const void* impl, const hze_eval* ev, hze_jac* jac) {
+  const kink* s = impl;
+  double q = ev->q[s->a];
+  jac->dfdq[0] -= 1.5e10 * sqrt(fabs(q)) + kink_error;
+}
+static const hze_type kink_type = {.abi_version = HZE_ABI_VERSION, .name = "kink", .doc = "test",
+                                   .params = bad_params, .nparam = 1, .declare = kink_declare,
+                                   .destroy = free, .forces = kink_forces, .jacobian = kink_jacobian};
+
+static void checker_at_a_kink(void) {
+  hz_spec* s = hz_spec_new("kink", "");
+  hz_error err = {0};
+  hz_spec_elem* body = hz_spec_add_element(s, hz_find_type("body"), "m", "test:1");
+  body->val[0].num = 1.0, body->val[0].set = 1; /* mass */
+  body->val[2].strs = calloc(1, sizeof(char*));
+  body->val[2].strs[0] = strdup("x");
+  body->val[2].n = 1, body->val[2].set = 1;
+  hz_spec_elem* e = hz_spec_add_element(s, &kink_type, "contact", "test:2");
+  e->val[0].str = strdup("m.x"), e->val[0].set = 1;
+  hz_model* m = hz_compile(s, &err);
+  CHECK(m != NULL, "compile: %s", err.msg);
+  hz_spec_free(s);
+  if (!m) return;
+  hz_data* d = hz_data_new(m, &err);
+  double y[2] = {0.0, 0.0};
+  hz_jac_report rep;
+  kink_error = 0.0;
+  hz_jac_check(m, d, 0.0, y, &rep);
+  CHECK(rep.worst_rel < 1e-8 && rep.slow == 1 && rep.slow_row == 1 && rep.slow_col == 0 &&
+            fabs(rep.slow_order - 0.5) < 1e-3,
+        "kink, right entry: worst %.3g, %d kinks (want 1 at d v / d q), order %.4f (want 0.5)",
+        rep.worst_rel, rep.slow, rep.slow_order);
+  printf("  --  contact at its edge: accepted as a kink of order h^%.4f, extrapolated rel. diff %.2g\n",
+         rep.slow_order, rep.worst_rel);
+  for (int k = 0; k < 2; k++) { /* wrong by 1e3 and by 10 N/m, the differences being ~1e5 */
+    kink_error = k ? 10.0 : 1e3;
+    hz_jac_check(m, d, 0.0, y, &rep);
+    CHECK(rep.worst_rel > 1e-4 && rep.slow == 0 && rep.worst_row == 1 && rep.worst_col == 0,
+          "kink, entry wrong by %g: worst %.3g, %d kinks (want a failure, no kink)", kink_error,
+          rep.worst_rel, rep.slow);
+    printf("  --  contact at its edge, entry wrong by %g: rel. diff %.2g\n", kink_error, rep.worst_rel);
+  }
+  hz_data_free(d);
+  hz_model_free(m);
+}
+
 /* An element whose force reads, through a buffer shared between instances, the DOF of the
  * instance evaluated before it: a coupling its declaration does not show (d f_k / d q_{k-1}). */
 static double leak_q[1024];
@@ -203,6 +270,7 @@ int main(void) {
   check_model("tests/models/roller_planet.lua", 1e-5); /* a roller planet bearing: both races turn */
   check_model("tests/models/realism_elements.lua", 1e-5); /* slip, unbalance, misalignment, ripple, sensor */
   checker_catches_a_wrong_jacobian();
+  checker_at_a_kink();
   coloured_check();
   return hzt_finish();
 }

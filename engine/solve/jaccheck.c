@@ -88,7 +88,8 @@ typedef struct check_ws {
   const double* rowmax;           /* (nstate) largest analytic entry of each row */
   const double* h;                /* (nstate) each column's step */
   double *y, *yp, *fp, *fm, *col; /* (nstate) */
-  double *mag, *fd1, *fd2;        /* (nstate) a column's scales, its differences at two steps */
+  double *mag, *fd1, *fd2, *fd0;  /* (nstate) a column's scales, its differences at h, STEP_RATIO h
+                                     and (kinks) h / STEP_RATIO */
   unsigned char* in;              /* (nstate) */
   double noise; /* entries below this (1e-10 of the Jacobian's largest) are round-off */
 } check_ws;
@@ -114,6 +115,17 @@ static void note_missing(hz_jac_report* rep, int r, int c, double fd) {
 
 static int entry_by_elements(const hz_model* m, hz_data* d, double t, double* y, int row, int col,
                              double* an, double* fd);
+
+/* An entry that no difference matches may still be right where the force is not smooth: at a
+ * Hertzian contact exactly at its edge (delta = 0) the force goes as delta^1.5 (a roller's as
+ * delta^(10/9)), whose derivative there is 0, while a central difference of step h gives
+ * L + C h^p with L = 0 and p = 0.5 (1/9), far from L at any step the arithmetic allows.  So the
+ * column is differenced once more at h / STEP_RATIO; when the three differences close in on a
+ * limit geometrically (each reduction of the step shrinking the change by CONVERGE_FACTOR or
+ * more), the limit L (Aitken's extrapolation) is what the analytic entry is compared with.  A
+ * smooth force's differences differ by truncation only and extrapolate to themselves, so a wrong
+ * entry stays wrong. */
+#define CONVERGE_FACTOR 1.4
 
 /* A group's differences above this, or a row that moves though no column of the group declares
  * it, send the group back column by column; a column's entry above it is checked element by
@@ -146,10 +158,27 @@ static double rel_diff(double fd, double an, double scale) {
   return big > 0 ? fabs(fd - an) / big : 0.0;
 }
 
+/* The limit of entry (r, c)'s central differences at the steps h / STEP_RATIO, h and
+ * STEP_RATIO h into *lim and their order p (error ~ h^p) into *order when they converge
+ * geometrically; returns 0 when they do not.  The column's difference at h / STEP_RATIO is taken
+ * once, on demand (*have). */
+static int extrapolate(check_ws* w, int r, int c, int* have, double* lim, double* order) {
+  if (!*have) {
+    if (column_fd(w, c, w->h[c] / STEP_RATIO, w->fd0)) return 0;
+    *have = 1;
+  }
+  double d1 = w->fd1[r] - w->fd0[r], d2 = w->fd2[r] - w->fd1[r];
+  if (!(d1 * d2 > 0) || !(CONVERGE_FACTOR * fabs(d1) < fabs(d2))) return 0;
+  double q = d1 / d2; /* STEP_RATIO^-p */
+  *order = -log(q) / log(STEP_RATIO);
+  *lim = w->fd0[r] - d1 * q / (1.0 - q); /* the rest of the geometric series past fd0 */
+  return 1;
+}
+
 /* One column on its own, at two steps: every row compared, the undeclared ones counted. */
 static int probe_column(check_ws* w, int c, hz_jac_report* rep) {
   const hz_model* m = w->m;
-  int n = m->nstate;
+  int n = m->nstate, have_fd0 = 0;
   if (column_fd(w, c, w->h[c], w->fd1) || column_fd(w, c, STEP_RATIO * w->h[c], w->fd2)) return -1;
   for (int s = m->colptr[c]; s < m->colptr[c + 1]; s++) {
     w->col[m->rowval[s]] = w->vals[s];
@@ -173,6 +202,18 @@ static int probe_column(check_ws* w, int c, hz_jac_report* rep) {
       if (fmax(fabs(fd_e), fabs(an_e)) <= w->noise) rel_e = 0.0;
       if (rel_e < rel) rel = rel_e, fd = fd_e;
     }
+    double lim, order;
+    if (rel > REPROBE_REL && extrapolate(w, r, c, &have_fd0, &lim, &order)) {
+      double rel_l = fabs(lim - an) / fmax(fmax(fabs(w->fd0[r]), fabs(an)), fmax(fabs(lim), w->mag[r]));
+      if (rel_l < rel) {
+        rel = rel_l, fd = lim;
+        if (rel <= REPROBE_REL) { /* a kink, and the analytic entry is its limit */
+          if (!rep->slow || order < rep->slow_order)
+            rep->slow_row = r, rep->slow_col = c, rep->slow_order = order;
+          rep->slow++;
+        }
+      }
+    }
     note_worst(rep, rel, r, c, an, fd);
   }
   for (int s = m->colptr[c]; s < m->colptr[c + 1]; s++) {
@@ -187,12 +228,14 @@ int hz_jac_check(const hz_model* m, hz_data* d, double t, const double* y0, hz_j
   int n = m->nstate;
   memset(rep, 0, sizeof *rep);
   rep->worst_row = rep->worst_col = rep->missing_row = rep->missing_col = -1;
+  rep->slow_row = rep->slow_col = -1;
   size_t nn = (size_t)(n > 0 ? n : 1);
   double* vals = calloc((size_t)(m->nnz > 0 ? m->nnz : 1), sizeof *vals);
   double* absvals = calloc((size_t)(m->nnz > 0 ? m->nnz : 1), sizeof *absvals);
   double* mag = calloc(nn, sizeof *mag);
   double* fd1 = malloc(nn * sizeof *fd1);
   double* fd2 = malloc(nn * sizeof *fd2);
+  double* fd0 = malloc(nn * sizeof *fd0);
   double* y = malloc(nn * sizeof *y);
   double* yp = calloc(nn, sizeof *yp);
   double* fp = malloc(nn * sizeof *fp);
@@ -206,7 +249,7 @@ int hz_jac_check(const hz_model* m, hz_data* d, double t, const double* y0, hz_j
   int* slot = malloc(nn * sizeof *slot);   /* and the CSC slot of (r, owner[r]) */
   int* members = malloc(nn * sizeof *members);
   int rc = -1;
-  if (!vals || !absvals || !mag || !fd1 || !fd2 || !y || !yp || !fp || !fm || !col || !rowmax ||
+  if (!vals || !absvals || !mag || !fd1 || !fd2 || !fd0 || !y || !yp || !fp || !fm || !col || !rowmax ||
       !h || !in || !group || !owner || !slot || !members)
     goto done;
   memcpy(y, y0, (size_t)n * sizeof *y);
@@ -218,8 +261,9 @@ int hz_jac_check(const hz_model* m, hz_data* d, double t, const double* y0, hz_j
   for (int c = 0; c < n; c++) h[c] = fd_step(m, y0, c);
   double jmax = 0.0;
   for (int s = 0; s < m->nnz; s++) jmax = fmax(jmax, absvals[s]);
-  check_ws w = {m,  d,  t,  y0,  vals, absvals, rowmax, h,  y,
-                yp, fp, fm, col, mag,  fd1,     fd2,    in, 1e-10 * jmax};
+  check_ws w = {.m = m, .d = d, .t = t, .y0 = y0, .vals = vals, .absvals = absvals,
+                .rowmax = rowmax, .h = h, .y = y, .yp = yp, .fp = fp, .fm = fm, .col = col,
+                .mag = mag, .fd1 = fd1, .fd2 = fd2, .fd0 = fd0, .in = in, .noise = 1e-10 * jmax};
   int ngroup = colour_columns(m, group);
   if (ngroup < 0) goto done;
   rep->groups = ngroup;
@@ -272,6 +316,7 @@ done:
   free(mag);
   free(fd1);
   free(fd2);
+  free(fd0);
   free(y);
   free(yp);
   free(fp);
