@@ -204,9 +204,10 @@ static int check(hze_build* b) {
   double db = hze_real(b, P_DB), dm = hze_real(b, P_DM);
   if (!(db < dm))
     return hze_fail(b, P_DB, "%g m is not smaller than the pitch diameter %g m", db, dm);
+  hzu_bearing_geometry g = {hze_int(b, P_NB), db, dm, "ball"};
+  if (hzu_bearing_fits(b, P_NB, &g)) return 1;
   if (hze_enum(b, P_METHOD) == 2 && !hze_is_set(b, P_K))
     return hze_fail(b, P_K, "is required when stiffness = \"given\"");
-  hzu_bearing_geometry g = {hze_int(b, P_NB), db, dm, "ball"};
   return hzu_pits_check(b, P_DEFECTS, D_NFIELD, &g);
 }
 

@@ -282,13 +282,10 @@ static int check(hze_build* b) {
   double dr = hze_real(b, P_DR), dm = hze_real(b, P_DM);
   if (!(dr < dm))
     return hze_fail(b, P_DR, "%g m is not smaller than the pitch diameter %g m", dr, dm);
-  int nr = hze_int(b, P_NR);
-  if (nr * dr >= M_PI * dm)
-    return hze_fail(b, P_NR, "%d rollers of %g m do not fit on the pitch circle (%g m)", nr, dr,
-                    M_PI * dm);
+  hzu_bearing_geometry g = {hze_int(b, P_NR), dr, dm, "roller"};
+  if (hzu_bearing_fits(b, P_NR, &g)) return 1;
   if (hze_enum(b, P_METHOD) == STIFF_GIVEN && !hze_is_set(b, P_K))
     return hze_fail(b, P_K, "is required when stiffness = \"given\"");
-  hzu_bearing_geometry g = {nr, dr, dm, "roller"};
   return hzu_pits_check(b, P_DEFECTS, D_NFIELD, &g);
 }
 

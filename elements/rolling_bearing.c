@@ -70,6 +70,13 @@ static double race_diameter(int race, const hzu_bearing_geometry* g) {
   return race == HZU_RACE_OUTER ? g->dm + g->d : race == HZU_RACE_INNER ? g->dm - g->d : g->d;
 }
 
+int hzu_bearing_fits(hze_build* b, int p_n, const hzu_bearing_geometry* g) {
+  if (g->n * g->d >= M_PI * g->dm)
+    return hze_fail(b, p_n, "%d %ss of %g m do not fit on the pitch circle (%g m)", g->n, g->one,
+                    g->d, M_PI * g->dm);
+  return 0;
+}
+
 int hzu_pits_check(hze_build* b, int p_defects, int stride, const hzu_bearing_geometry* g) {
   int n;
   const double* d = hze_records(b, p_defects, &n);

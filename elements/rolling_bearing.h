@@ -97,6 +97,10 @@ typedef struct hzu_bearing_geometry {
   const char* one; /* "ball", "roller": what the messages call an element */
 } hzu_bearing_geometry;
 
+/* Checks that the n elements fit side by side on the pitch circle (n d < pi dm); the error names
+ * parameter p_n. */
+int hzu_bearing_fits(hze_build* b, int p_n, const hzu_bearing_geometry* g);
+
 /* Checks the records of parameter p_defects (stride fields each): at most HZU_MAX_PITS, each
  * narrower than its race's (or element's) circumference, on an element that exists. */
 int hzu_pits_check(hze_build* b, int p_defects, int stride, const hzu_bearing_geometry* g);

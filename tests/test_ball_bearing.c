@@ -242,6 +242,10 @@ static void test_bad_input(void) {
   expect_error(buf, "parameter 'defects'[1]: field 'race' must be one of outer|inner|ball");
   snprintf(buf, sizeof buf, "%s, defects = {{race = 'ball', ball = 12, width = 1e-3, depth = 1e-3}}}", base);
   expect_error(buf, "defect 1: ball 12, but the bearing has 9 balls");
+  /* 15 balls of 8 mm need 120 mm of a 113 mm pitch circle */
+  expect_error("ball_bearing{name = 'b1', inner = j, n_balls = 15, ball_diameter = 8e-3, pitch_diameter = 36e-3}",
+               "element 'b1' (ball_bearing): parameter 'n_balls': 15 balls of 0.008 m do not fit on the pitch "
+               "circle (0.113097 m)");
 }
 
 int main(void) {
