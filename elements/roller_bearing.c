@@ -39,30 +39,27 @@
 #define SLIP_CAGE_TERMS 16  /* sinusoids in the cage's phase jitter */
 #define SLIP_ROLLER_TERMS 4 /* sinusoids in each roller's jitter in its pocket */
 
+/* a defect record: the fields both bearings have (HZU_PIT_*), then this one's */
 enum {
-  D_RACE = HZU_PIT_RACE,
-  D_WIDTH = HZU_PIT_WIDTH,
-  D_DEPTH = HZU_PIT_DEPTH,
-  D_ANGLE = HZU_PIT_ANGLE,
-  D_PROFILE = HZU_PIT_PROFILE,
   D_ROLLER = HZU_PIT_WHICH,
-  D_LENGTH,
+  D_LENGTH, /* the roller's own: the pit's axial extent */
   D_NFIELD
 };
+
 enum { STIFF_PALMGREN, STIFF_GIVEN };
 
 static const hze_param defect_fields[D_NFIELD] = {
-    [D_RACE] = {"race", HZE_ENUM, "", 0, 0, 0, HZE_REQUIRED, "outer|inner|roller|ball",
+    [HZU_PIT_RACE] = {"race", HZE_ENUM, "", 0, 0, 0, HZE_REQUIRED, "outer|inner|roller|ball",
                 "where the pit is (ball: the same as roller, so a model can switch bearing type "
                 "without renaming its faults)", NULL, 0},
-    [D_WIDTH] = {"width", HZE_REAL, "m", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL,
+    [HZU_PIT_WIDTH] = {"width", HZE_REAL, "m", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL,
                  "circumferential width Wd", NULL, 0},
-    [D_DEPTH] = {"depth", HZE_REAL, "m", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL,
+    [HZU_PIT_DEPTH] = {"depth", HZE_REAL, "m", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL,
                  "depth H", NULL, 0},
-    [D_ANGLE] = {"angle", HZE_REAL, "rad", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
+    [HZU_PIT_ANGLE] = {"angle", HZE_REAL, "rad", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
                  "centre: outer race, fixed; inner race, at t = 0 (turns with the shaft); roller, "
                  "spin phase", NULL, 0},
-    [D_PROFILE] = {"profile", HZE_ENUM, "", 0, 0, 0, 0, "rect|halfsine",
+    [HZU_PIT_PROFILE] = {"profile", HZE_ENUM, "", 0, 0, 0, 0, "rect|halfsine",
                    "drop across the pit: step or half-sine", NULL, 0},
     [D_ROLLER] = {"roller", HZE_INT, "", 1, 1, 1000, 0, NULL,
                   "which roller (roller defects), 1-based", NULL, 0},

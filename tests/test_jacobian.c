@@ -55,19 +55,26 @@ static const hze_type bad_type = {.abi_version = HZE_ABI_VERSION, .name = "bad_s
                                   .params = bad_params, .nparam = 1, .declare = bad_declare,
                                   .destroy = free, .forces = bad_forces, .jacobian = bad_jacobian};
 
-static void checker_catches_a_wrong_jacobian(void) {
-  hz_spec* s = hz_spec_new("bad", "");
+/* A body of 1 kg with one DOF x, and an element of type ty on it: the model. */
+static hz_model* one_body_with(const hze_type* ty, const char* name) {
+  hz_spec* s = hz_spec_new(name, "");
   hz_error err = {0};
   hz_spec_elem* body = hz_spec_add_element(s, hz_find_type("body"), "m", "test:1");
   body->val[0].num = 1.0, body->val[0].set = 1; /* mass */
   body->val[2].strs = calloc(1, sizeof(char*));
   body->val[2].strs[0] = strdup("x");
   body->val[2].n = 1, body->val[2].set = 1;
-  hz_spec_elem* e = hz_spec_add_element(s, &bad_type, "wrong", "test:2");
+  hz_spec_elem* e = hz_spec_add_element(s, ty, name, "test:2");
   e->val[0].str = strdup("m.x"), e->val[0].set = 1;
   hz_model* m = hz_compile(s, &err);
-  CHECK(m != NULL, "compile: %s", err.msg);
+  CHECK(m != NULL, "compile %s: %s", name, err.msg);
   hz_spec_free(s);
+  return m;
+}
+
+static void checker_catches_a_wrong_jacobian(void) {
+  hz_error err = {0};
+  hz_model* m = one_body_with(&bad_type, "wrong");
   if (!m) return;
   hz_data* d = hz_data_new(m, &err);
   double y[2] = {1e-3, 0.1};
@@ -114,18 +121,8 @@ static const hze_type kink_type = {.abi_version = HZE_ABI_VERSION, .name = "kink
                                    .destroy = free, .forces = kink_forces, .jacobian = kink_jacobian};
 
 static void checker_at_a_kink(void) {
-  hz_spec* s = hz_spec_new("kink", "");
   hz_error err = {0};
-  hz_spec_elem* body = hz_spec_add_element(s, hz_find_type("body"), "m", "test:1");
-  body->val[0].num = 1.0, body->val[0].set = 1; /* mass */
-  body->val[2].strs = calloc(1, sizeof(char*));
-  body->val[2].strs[0] = strdup("x");
-  body->val[2].n = 1, body->val[2].set = 1;
-  hz_spec_elem* e = hz_spec_add_element(s, &kink_type, "contact", "test:2");
-  e->val[0].str = strdup("m.x"), e->val[0].set = 1;
-  hz_model* m = hz_compile(s, &err);
-  CHECK(m != NULL, "compile: %s", err.msg);
-  hz_spec_free(s);
+  hz_model* m = one_body_with(&kink_type, "contact");
   if (!m) return;
   hz_data* d = hz_data_new(m, &err);
   double y[2] = {0.0, 0.0};
