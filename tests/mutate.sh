@@ -32,6 +32,11 @@ elements/ball_bearing.c@s/double kq = 1\.5 \* s->k/double kq = 1.4 * s->k/@test_
 elements/rolling_bearing.c@s/"BPFO", 0\.5 \* g->n/"BPFO", 0.52 * g->n/@test_ball_bearing|test_roller_bearing|test_metadata@BPFO frequency
 elements/rolling_bearing.c@s/"BSF", g->dm \* fr \/ \(2 \* g->d\)/"BSF", g->dm * fr \/ g->d/@test_ball_bearing|test_roller_bearing|test_metadata@BSF frequency
 engine/solve/jaccheck.c@s/d1 \* q \/ \(1\.0 - q\)/d1 * q/@test_jacobian@Jacobian check: kink limit extrapolated one term short
+elements/rolling_bearing.c@s/drop \+= p->race == HZU_RACE_OUTER \? -sag : sag;/drop += sag;/@test_ball_bearing|test_roller_bearing@race curvature deepens an outer-race pit
+elements/rolling_bearing.h@s/\*h = p->drop \* cos\(a \* x\);/*h = p->drop * cos(0.5 * a * x);/@test_ball_bearing|test_roller_bearing@half-sine pit profile twice as wide
+elements/rolling_bearing.h@s/\*rate = dphi - 1\.0;/*rate = dphi;/@test_ball_bearing|test_roller_bearing@inner-race pit does not turn with the shaft
+elements/ball_bearing.c@s/double turn = turns \? k->tho : 0\.0;/double turn = 0.0;/@test_ball_bearing|test_jacobian|^cli$@planet bearing: the turning outer race does not carry the cage
+elements/roller_bearing.c@s/double r9 = cbrt\(cbrt\(delta\)\);/double r9 = sqrt(sqrt(delta));/@test_roller_bearing@roller contact exponent 5/4 instead of 10/9
 elements/gear_mesh.c@s/double kh = M_PI \* u->E \* weff \/ \(4/double kh = 1.1 * M_PI * u->E * weff \/ (4/@test_gear_mesh|test_metadata@Hertzian mesh stiffness +10 %
 elements/gear_mesh.c@s/"GMF", s->t\[0\]\.z \* fp/"GMF", s->t[1].z * fp/@test_gear_mesh|test_metadata@GMF with the gear's teeth
 elements/gear_mesh.c@s/H\[L_TC\]\[L_TC\] = -\(c\.lever\[0\] \* c\.n\[0\] \+ c\.lever\[1\] \* c\.n\[1\]\);/H[L_TC][L_TC] = 0;/@^cli$@carried mesh: geometric stiffness of the turning line
