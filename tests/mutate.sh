@@ -48,8 +48,18 @@ EOF
 
 killed=0 survived=0 invalid=0
 report=()
-restore() { [ -n "${file:-}" ] && [ -f "$file.mutate-orig" ] && mv "$file.mutate-orig" "$file"; }
+# the restored file gets a new mtime: mv keeps the copy's, older than the mutant's object, and
+# make would then keep the mutant compiled into every later build
+restore() { [ -n "${file:-}" ] && [ -f "$file.mutate-orig" ] && mv "$file.mutate-orig" "$file" && touch "$file"; }
 trap 'restore; exit 130' INT TERM
+# the tests must pass on the code as it is, or a mutant would count as killed by a failure of
+# its own
+all_tests=$(while IFS='@' read -r f e t w; do [ -n "$f" ] && printf '%s|' "$t"; done <<<"$MUTANTS")
+all_tests=${all_tests%|}
+if ! cmake --build "$build" -j2 >/dev/null 2>&1 || ! (cd "$build" && ctest --no-tests=error -R "^($all_tests)\$" >/dev/null 2>&1); then
+  echo "mutate.sh: the tests fail without a mutant (cd $build && ctest -R '^($all_tests)\$')" >&2
+  exit 2
+fi
 while IFS='@' read -r -u 3 file expr tests what; do
   [ -n "$file" ] || continue
   cp "$file" "$file.mutate-orig"
@@ -60,7 +70,7 @@ while IFS='@' read -r -u 3 file expr tests what; do
   elif ! cmake --build "$build" -j2 </dev/null >/dev/null 2>&1; then
     report+=("INVALID  $what (does not build)")
     invalid=$((invalid + 1))
-  elif (cd "$build" && ctest -R "^($tests)\$" </dev/null >/dev/null 2>&1); then
+  elif (cd "$build" && ctest --no-tests=error -R "^($tests)\$" </dev/null >/dev/null 2>&1); then
     report+=("SURVIVED $what ($file; $tests pass)")
     survived=$((survived + 1))
   else

@@ -248,6 +248,60 @@ static void test_bad_input(void) {
                "circle (0.113097 m)");
 }
 
+/* The pit's drop (physics.md 3.4): the ball's sagitta over the pit's chord, less the outer
+ * raceway's own sagitta or plus the inner's when race_curvature is on.  A 6205 (7.94 mm balls
+ * on 39.04 mm) with 0.6 mm pits: 11.35 um on both races without the correction; 9.435 um on the
+ * outer race (-17 %) and 14.25 um on the inner (+26 %) with it. */
+typedef struct drops {
+  double d[4];
+  int n;
+} drops;
+static void collect_drops(void* user, const char* elem, const char* key, const char* text,
+                          double value, const char* unit) {
+  drops* out = user;
+  (void)value, (void)unit;
+  if (strcmp(elem, "b") || strcmp(key, "defects") || !text) return;
+  for (const char* p = strstr(text, "drop "); p && out->n < 4; p = strstr(p + 5, "drop "))
+    out->d[out->n++] = strtod(p + 5, NULL) * 1e-6;
+}
+
+static void test_race_curvature(void) {
+  const double rb = 0.5 * 7.94e-3, dm = 39.04e-3, db = 7.94e-3, hw = 0.3e-3;
+  double ball = rb - sqrt(rb * rb - hw * hw);
+  double ro = 0.5 * (dm + db), ri = 0.5 * (dm - db);
+  double outer = ro - sqrt(ro * ro - hw * hw), inner = ri - sqrt(ri * ri - hw * hw);
+  for (int curv = 0; curv < 2; curv++) {
+    char path[] = "/tmp/hertz_curv_XXXXXX.lua";
+    int fd = mkstemps(path, 4);
+    FILE* f = fdopen(fd, "w");
+    fprintf(f, "local j = body{name = 'j', dofs = {'x', 'y'}, mass = 1}\n"
+               "ball_bearing{name = 'b', inner = j, n_balls = 9, ball_diameter = 7.94e-3, "
+               "pitch_diameter = 39.04e-3, race_curvature = %s, defects = {\n"
+               "  {race = 'outer', width = 0.6e-3, depth = 1e-3},\n"
+               "  {race = 'inner', width = 0.6e-3, depth = 1e-3}}}\n",
+            curv ? "true" : "false");
+    fclose(f);
+    hz_error err = {0};
+    hz_spec* s = hz_load_lua(path, NULL, 0, &err);
+    hz_model* m = s ? hz_compile(s, &err) : NULL;
+    CHECK(m != NULL, "race_curvature model: %s", err.msg);
+    unlink(path);
+    hz_spec_free(s);
+    if (!m) continue;
+    double* v = calloc((size_t)m->ndof, sizeof *v);
+    drops got = {{0}, 0};
+    hz_model_metadata(m, v, collect_drops, &got);
+    CHECK(got.n == 2, "race_curvature = %d: %d drops in the metadata", curv, got.n);
+    /* the metadata prints 4 digits */
+    CHECK_REL(got.d[0], curv ? ball - outer : ball, 5e-4, "outer-race pit's drop (m)");
+    CHECK_REL(got.d[1], curv ? ball + inner : ball, 5e-4, "inner-race pit's drop (m)");
+    printf("  --  race_curvature = %s: drops %.4g um (outer), %.4g um (inner)\n",
+           curv ? "true" : "false", got.d[0] * 1e6, got.d[1] * 1e6);
+    free(v);
+    hz_model_free(m);
+  }
+}
+
 int main(void) {
   test_stiffness();
   test_statics();
@@ -255,6 +309,7 @@ int main(void) {
   test_jacobian("halfsine");
   test_jacobian("rect");
   test_bad_input();
+  test_race_curvature();
   test_kinematics();
   test_envelopes();
   return hzt_finish();
