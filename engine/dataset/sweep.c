@@ -15,7 +15,7 @@
 #include "hertz_io.h"
 #include "hertz_sweep.h"
 #include "internal.h"
-#include "run_file.h"
+#include "yaml_doc.h"
 
 /* ---- random numbers ----------------------------------------------------------------------- */
 

@@ -1,6 +1,6 @@
 /*
- * run_file.c — reading a run's data file back (hertz_io.h), and the libyaml helpers of
- * run_file.h.  NPY files carry no names: they come from the sidecar's data.columns.
+ * run_file.c — reading a run's data file back (hertz_io.h).  NPY files carry no names: they come
+ * from the sidecar's data.columns.
  */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
@@ -13,37 +13,6 @@
 
 #include "hertz_io.h"
 #include "internal.h"
-#include "run_file.h"
-
-yaml_node_t* hz_yaml_get(yaml_document_t* doc, yaml_node_t* map, const char* key) {
-  if (!map || map->type != YAML_MAPPING_NODE) return NULL;
-  for (yaml_node_pair_t* p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top; p++) {
-    yaml_node_t* k = yaml_document_get_node(doc, p->key);
-    if (k && k->type == YAML_SCALAR_NODE && strcmp((char*)k->data.scalar.value, key) == 0)
-      return yaml_document_get_node(doc, p->value);
-  }
-  return NULL;
-}
-
-const char* hz_yaml_scalar(yaml_node_t* n) {
-  return n && n->type == YAML_SCALAR_NODE ? (const char*)n->data.scalar.value : NULL;
-}
-
-yaml_node_t* hz_yaml_unknown_key(yaml_document_t* doc, yaml_node_t* map, const char* const* keys,
-                                 char** known) {
-  if (!map || map->type != YAML_MAPPING_NODE) return NULL;
-  for (yaml_node_pair_t* kv = map->data.mapping.pairs.start; kv < map->data.mapping.pairs.top; kv++) {
-    yaml_node_t* k = yaml_document_get_node(doc, kv->key);
-    const char* ks = hz_yaml_scalar(k);
-    int ok = 0;
-    for (int i = 0; ks && keys[i]; i++) ok |= strcmp(keys[i], ks) == 0;
-    if (!ok) {
-      if (known) *known = hzu_name_list(keys, -1);
-      return k;
-    }
-  }
-  return NULL;
-}
 
 void hz_run_file_free(hz_run_file* rf) {
   for (int c = 0; rf->col && c < rf->ncol; c++) free(rf->col[c]);

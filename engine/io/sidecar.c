@@ -14,7 +14,7 @@
 
 #include "hertz_io.h"
 #include "internal.h"
-#include "run_file.h"
+#include "yaml_doc.h"
 
 const char* hz_kind_name(hz_state_kind k) {
   static const char* names[HZ_NKIND] = {"displacement", "angle", "velocity", "angular_velocity",

@@ -1,5 +1,5 @@
 /*
- * solve_erk.c — an explicit Runge-Kutta integrator (SUNDIALS ARKODE ERKStep, Verner 8(7)), for
+ * solve_erk.c — an explicit Runge-Kutta integrator (SUNDIALS ARKODE ERKStep, Verner 6(5)), for
  * comparison with the implicit BDF solvers.  This model class's fastest dynamics are oscillatory
  * and lightly damped (mesh and contact modes at ~10 kHz), so accuracy rather than stability may
  * set the step: measure, don't assume (bench/).  No Jacobian, no linear solver; unconstrained
@@ -35,7 +35,7 @@ static int collect_stats(void* mem, hz_stats* st) {
 }
 
 static void last_step(void* mem, long* nst, double* t, double* h, int* q, long* netf) {
-  *q = 8; /* Verner 8(7): the solution is propagated with the 8th-order weights */
+  *q = 6; /* ARKODE_VERNER_8_5_6: 8 stages, propagated with the 6th-order weights */
   if (ERKStepGetNumSteps(mem, nst) || ERKStepGetCurrentTime(mem, t) ||
       ERKStepGetLastStep(mem, h) || ERKStepGetNumErrTestFails(mem, netf))
     *nst = 0;

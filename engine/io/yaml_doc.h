@@ -1,9 +1,9 @@
 /*
- * run_file.h — the engine's libyaml document helpers (the sweep file and the sidecar reader use
- * them).  Reading data files back is public: hertz_io.h.
+ * yaml_doc.h — the engine's libyaml document helpers (the sweep file and the sidecar reader use
+ * them).  They depend on libyaml alone, so that neither reader depends on the other.
  */
-#ifndef HZ_RUN_FILE_H
-#define HZ_RUN_FILE_H
+#ifndef HZ_YAML_DOC_H
+#define HZ_YAML_DOC_H
 
 #include <yaml.h>
 
