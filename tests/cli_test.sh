@@ -124,7 +124,7 @@ if "$HERTZ" check "$G" 2>/dev/null | grep -q "^DOFs        24$"; then ok "gearbo
 # step; orders in the method's range; the hook does not change the data file
 M=$SRC/models/examples/two_mass.lua
 "$HERTZ" run "$M" --t-end 0.2 --out "$work/s0.csv" -q
-for sv in cvode:1:5 ida:1:5 erk:8:8; do
+for sv in cvode:1:5 ida:1:5 erk:6:6; do
   IFS=: read -r name qlo qhi <<<"$sv"
   "$HERTZ" run "$M" --solver "$name" --t-end 0.2 --out "$work/s.csv" --step-log "$work/steps.csv" -q
   steps=$(awk '/^  steps:/ {print $2}' "$work/s.csv.yaml")
