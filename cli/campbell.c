@@ -10,6 +10,8 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "figures.h"
+#include "gnuplot.h"
 #include "linear_cli.h"
 
 #define MAX_LINES 64
@@ -70,6 +72,72 @@ static void collect(void* user, const char* elem, const char* key, const char* t
     }
     L->val[(size_t)i * MAX_POINTS + L->point] = h * value;
   }
+}
+
+/* the unit the model declares for its parameter `name`, for the figure's axis ("" if none) */
+static void param_unit(const hz_model* m, const char* name, char* unit, size_t n) {
+  for (int i = 0; i < m->nparam; i++)
+    if (strcmp(m->param[i].name, name) == 0) snprintf(unit, n, "%s", m->param[i].unit);
+}
+
+static void put_value(FILE* f, double v) {
+  if (isfinite(v))
+    fprintf(f, " %.10g", v);
+  else
+    fputs(" nan", f);
+}
+
+/* The figure: its own data files (the curves, the crossings) and script in a private folder. */
+static int campbell_figure(const char* fig, const char* kind, const char* model, const char* param,
+                           const char* unit, const double* p, const double* fm, int np, int nmode,
+                           const lines* L, double a, double b, double fcap, double band_lo,
+                           double band_hi) {
+  char dir[64], script[96], data[96], cross[96];
+  if (hz_gp_tmpdir(dir, sizeof dir, "campbell")) return 3;
+  snprintf(script, sizeof script, "%s/c.gp", dir);
+  snprintf(data, sizeof data, "%s/c.dat", dir);
+  snprintf(cross, sizeof cross, "%s/x.dat", dir);
+  double top = fcap;
+  if (!(top > 0)) {
+    for (size_t k = 0; k < (size_t)nmode * np; k++)
+      if (isfinite(fm[k])) top = fmax(top, fm[k]);
+    top = top > 0 ? 1.1 * top : 1;
+  }
+  FILE* d = fopen(data, "w");
+  FILE* x = fopen(cross, "w");
+  FILE* gp = fopen(script, "w");
+  int ncross = 0;
+  const char* names[MAX_LINES];
+  for (int l = 0; l < L->n; l++) names[l] = L->name[l];
+  if (d && x) {
+    for (int i = 0; i < np; i++) {
+      fprintf(d, "%.10g", p[i]);
+      for (int k = 0; k < nmode; k++) put_value(d, fm[(size_t)k * np + i]);
+      for (int l = 0; l < L->n; l++) put_value(d, L->val[(size_t)l * MAX_POINTS + i]);
+      fputc('\n', d);
+    }
+    double cp[16], cf[16];
+    for (int l = 0; l < L->n; l++)
+      for (int k = 0; k < nmode; k++) {
+        int nc = hz_campbell_crossings(p, fm + (size_t)k * np, L->val + (size_t)l * MAX_POINTS,
+                                       np, cp, cf, 16);
+        for (int c = 0; c < nc && c < 16; c++, ncross++) fprintf(x, "%.10g %.10g\n", cp[c], cf[c]);
+      }
+  }
+  hz_fig_campbell s = {.terminal = kind, .out = fig, .data = data, .crossings = cross,
+                       .title = model, .param = param, .unit = unit, .xmin = a, .xmax = b,
+                       .top = top, .npoint = np, .nmode = nmode, .nline = L->n, .ncross = ncross,
+                       .line_name = names, .band_lo = band_lo, .band_hi = band_hi};
+  int bad = !d || !x || !gp || hz_fig_campbell_script(gp, &s);
+  bad |= (d && fclose(d)) | (x && fclose(x)) | (gp && fclose(gp));
+  if (bad)
+    fprintf(stderr, "hertz: error: cannot write the figure's script in %s\n", dir);
+  else if ((bad = hz_cli_gnuplot("campbell", script)))
+    fprintf(stderr, "hertz: error: gnuplot failed (scripts/setup.sh installs gnuplot-nox)\n");
+  hz_gp_rmdir(dir);
+  if (bad) return 3;
+  printf("wrote %s\n", fig);
+  return 0;
 }
 
 int hz_cmd_campbell(int argc, char** argv) {
@@ -159,7 +227,7 @@ int hz_cmd_campbell(int argc, char** argv) {
   }
   for (size_t k = 0; k < (size_t)MAX_LINES * MAX_POINTS; k++) L.val[k] = NAN;
   for (size_t k = 0; k < (size_t)count * np; k++) fm[k] = NAN;
-  char value[64];
+  char value[64], unit[64] = "";
   /* one more override slot, for the swept parameter: hz_cli_add_set grows the list */
   char* slot = hz_cli_own(&cm, strdup("_=_"));
   if (!slot || hz_cli_add_set(&cm, "campbell", slot)) {
@@ -176,6 +244,7 @@ int hz_cmd_campbell(int argc, char** argv) {
     rc = hz_cli_load(&cm, "campbell", &err);
     if (rc) break;
     const hz_model* m = cm.model;
+    if (!*unit) param_unit(m, param, unit, sizeof unit);
     double* y = calloc((size_t)m->nstate, sizeof *y);
     hz_modes_result r;
     memset(&r, 0, sizeof r);
@@ -264,53 +333,9 @@ int hz_cmd_campbell(int argc, char** argv) {
     free(p), free(fm), free(L.val);
     return 3;
   }
-  if (fig) {
-    char dir[] = "/tmp/hertz-campbell-XXXXXX", script[80];
-    if (!mkdtemp(dir)) return free(p), free(fm), free(L.val), 3;
-    snprintf(script, sizeof script, "%s/c.gp", dir);
-    FILE* gp = fopen(script, "w");
-    if (!gp) return free(p), free(fm), free(L.val), 3;
-    double top = fcap;
-    if (!(top > 0)) {
-      for (size_t k = 0; k < (size_t)nmode * np; k++)
-        if (isfinite(fm[k])) top = fmax(top, fm[k]);
-      top *= 1.1;
-    }
-    fprintf(
-        gp,
-        "set terminal %s size 1000,700 font 'sans,10'\nset termoption noenhanced\nset output '%s'\n"
-        "set datafile separator ','\nset datafile missing 'nan'\nset key outside right top\nset "
-        "grid\n"
-        "set title '%s: Campbell diagram'\nset xlabel '%s'\nset ylabel 'frequency (Hz)'\n"
-        "set xrange [%g:%g]\nset yrange [0:%g]\n",
-        kind, fig, cm.path, param, a < b ? a : b, a < b ? b : a, top);
-    if (band_hi > band_lo) /* an analysis band, e.g. the envelope band, shaded */
-      fprintf(gp,
-              "set object 1 rect from graph 0, first %g to graph 1, first %g behind fc rgb "
-              "'#e8e8e8' fillstyle solid 1.0 noborder\n"
-              "set label 1 'band %g-%g Hz' at graph 0.01, first %g offset 0,0.6\n",
-              band_lo, band_hi, band_lo, band_hi, band_hi);
-    fprintf(gp, "plot ");
-    for (int k = 0; k < nmode; k++)
-      fprintf(gp, "'%s' every ::1 using 1:%d with lines lw 2 lc rgb '#1f4e9a' %s, ", out, k + 2,
-              k ? "notitle" : "title 'natural frequencies'");
-    for (int l = 0; l < L.n; l++)
-      fprintf(gp, "'%s' every ::1 using 1:%d with lines dt 2 lw 1.2 lc %d title '%s', ", out,
-              nmode + l + 2, l + 1, L.name[l]);
-    fprintf(gp,
-            "'%s' every ::1 using 3:4 with points pt 6 ps 1.5 lc rgb 'black' title 'crossings'\n",
-            xout);
-    fclose(gp);
-    bad = hz_cli_gnuplot("campbell", script);
-    unlink(script);
-    rmdir(dir);
-    if (bad) {
-      fprintf(stderr, "hertz: error: gnuplot failed (scripts/setup.sh installs gnuplot-nox)\n");
-      free(p), free(fm), free(L.val);
-      return 3;
-    }
-    printf("wrote %s\n", fig);
-  }
+  if (fig && campbell_figure(fig, kind, cm.path, param, unit, p, fm, np, nmode, &L, a, b, fcap,
+                             band_lo, band_hi))
+    return free(p), free(fm), free(L.val), 3;
   free(p);
   free(fm);
   free(L.val);

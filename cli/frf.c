@@ -9,19 +9,22 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "figures.h"
+#include "gnuplot.h"
 #include "linear_cli.h"
 
 static const char* HELP =
     "usage: hertz frf MODEL.lua --input DOF --output DOF [--range A:B] [--points N]\n"
     "                 [--out FILE.csv] [--plot FIG.png|svg] [--set NAME=VALUE]...\n"
-    "                 [--at static|TIME] [--mesh-angle DEG] [--samples N]\n"
+    "                 [--at static|TIME] [--mesh-angle DEG] [--samples N] [--linear-freq]\n"
     "\n"
     "The accelerance of the model linearised at its operating point (as hertz modes): for each\n"
     "frequency f, x solves (K - w^2 M + i w C) x = e_in, a unit force (or moment) on the input\n"
     "DOF, and the response is the acceleration -w^2 x_out (m/s^2 per N).  Frequencies A to B Hz\n"
-    "(default 1:10000) in N equal steps (default 2000).  CSV columns: f_hz, re, im, magnitude,\n"
-    "phase_deg (default --out <model>_frf.csv); --plot draws magnitude and phase with the\n"
-    "natural frequencies marked.\n";
+    "(default 1:10000) at N points (default 2000), equally spaced on a logarithmic scale when\n"
+    "A > 0; --linear-freq spaces them equally in Hz instead, and draws a linear frequency axis.\n"
+    "CSV columns: f_hz, re, im, magnitude, phase_deg (default --out <model>_frf.csv); --plot\n"
+    "draws magnitude over phase on the same frequency axis, natural frequencies dashed.\n";
 
 int hz_cmd_frf(int argc, char** argv) {
   hz_cli_model cm;
@@ -30,10 +33,14 @@ int hz_cmd_frf(int argc, char** argv) {
   hz_modes_options_default(&mo);
   const char *in_name = NULL, *out_name = NULL, *out = NULL, *fig = NULL;
   double lo = 1, hi = 10000, at = -1, x;
-  int np = 2000;
+  int np = 2000, linear_freq = 0;
   for (int i = 2; i < argc; i++) {
     const char* a = argv[i];
     if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) return fputs(HELP, stdout), 0;
+    if (strcmp(a, "--linear-freq") == 0) {
+      linear_freq = 1;
+      continue;
+    }
     int r = hz_cli_model_flag(&cm, "frf", argc, argv, &i);
     if (r < 0) return 1;
     if (r) continue;
@@ -100,7 +107,12 @@ int hz_cmd_frf(int argc, char** argv) {
     fputs("hertz: error: out of memory\n", stderr);
     goto done;
   }
-  for (int k = 0; k < np; k++) f[k] = lo + (hi - lo) * k / (np - 1);
+  /* a logarithmic grid resolves the low modes as well as the high ones (a mode's half-power
+   * width grows with its frequency); a range from 0 Hz can only be linear */
+  int log_freq = !linear_freq && lo > 0;
+  for (int k = 0; k < np; k++)
+    f[k] = log_freq ? lo * pow(hi / lo, (double)k / (np - 1)) : lo + (hi - lo) * k / (np - 1);
+  f[np - 1] = hi;
   rc = hz_cli_operating_point("frf", &cm, at, &mo.point, y, NULL, &err);
   if (!rc) rc = hz_linearize(m, cm.data, y, &mo.point, &lin, &err);
   if (!rc) rc = hz_frf(m, &lin, din, dout, f, np, re, im, &err);
@@ -134,43 +146,31 @@ int hz_cmd_frf(int argc, char** argv) {
       "Hz\n",
       out, in_name, out_name, unit, per, np, lo, hi, hypot(re[ipk], im[ipk]), f[ipk]);
   if (fig) {
-    char dir[] = "/tmp/hertz-frf-XXXXXX", script[64];
-    if (!mkdtemp(dir)) {
+    /* the figure reads its own data file in a private folder, not the CSV named by --out */
+    char dir[64], script[96], data[96];
+    if (hz_gp_tmpdir(dir, sizeof dir, "frf")) {
       rc = 3;
       goto done;
     }
     snprintf(script, sizeof script, "%s/frf.gp", dir);
+    snprintf(data, sizeof data, "%s/frf.dat", dir);
+    FILE* d = fopen(data, "w");
     FILE* gp = fopen(script, "w");
-    if (!gp) {
-      rc = 3;
-      goto done;
-    }
-    fprintf(
-        gp,
-        "set terminal %s size 1000,700 font 'sans,10'\nset termoption noenhanced\nset output '%s'\n"
-        "set datafile separator ','\nset multiplot layout 2,1 title '%s: accelerance %s -> %s'\n"
-        "set grid\nset xrange [%g:%g]\nset logscale y\nset format y '%%g'\nset ylabel '|a/F| (%s "
-        "per %s)'\n",
-        kind, fig, m->name, in_name, out_name, lo, hi, unit, per);
-    for (int k = 0; k < r.nmode; k++)
-      if (r.freq_hz[k] >= lo && r.freq_hz[k] <= hi)
-        fprintf(gp, "set arrow from %.6g, graph 0 to %.6g, graph 1 nohead dt 2 lc rgb '#999999'\n",
-                r.freq_hz[k], r.freq_hz[k]);
-    fprintf(
-        gp,
-        "plot '%s' every ::1 using 1:4 with lines lw 1.5 title 'hertz frf (natural frequencies "
-        "dashed)'\n"
-        "unset logscale y\nset format y '%%g'\nset ylabel 'phase (deg)'\nset xlabel 'frequency "
-        "(Hz)'\nset yrange "
-        "[-180:180]\n"
-        "set ytics 90\nplot '%s' every ::1 using 1:5 with lines lw 1.5 notitle\nunset multiplot\n",
-        out, out);
-    fclose(gp);
-    int bad = hz_cli_gnuplot("frf", script);
-    unlink(script);
-    rmdir(dir);
-    if (bad) {
+    if (d)
+      for (int k = 0; k < np; k++)
+        fprintf(d, "%.10g %.10g %.6f\n", f[k], hypot(re[k], im[k]),
+                atan2(im[k], re[k]) * 180 / M_PI);
+    hz_fig_frf s = {.terminal = kind, .out = fig, .data = data, .model = m->name,
+                    .input = in_name, .output = out_name, .unit = unit, .per = per, .lo = lo,
+                    .hi = hi, .log_freq = log_freq, .modes = r.freq_hz, .nmode = r.nmode};
+    int bad = !d || !gp || hz_fig_frf_script(gp, &s);
+    bad |= (d && fclose(d)) | (gp && fclose(gp));
+    if (bad)
+      fprintf(stderr, "hertz: error: cannot write the figure's script in %s\n", dir);
+    else if ((bad = hz_cli_gnuplot("frf", script)))
       fprintf(stderr, "hertz: error: gnuplot failed (scripts/setup.sh installs gnuplot-nox)\n");
+    hz_gp_rmdir(dir);
+    if (bad) {
       rc = 3;
       goto done;
     }

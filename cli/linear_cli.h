@@ -8,6 +8,7 @@
 #include <stdio.h>
 
 #include "cli.h"
+#include "gnuplot.h" /* hz_cli_gnuplot */
 #include "hertz_linear.h"
 
 /* --mesh-angle DEG, --samples N.  Returns 1 if consumed, 0 if not ours, -1 on error. */
@@ -19,8 +20,6 @@ int hz_cli_dof(const hz_model* m, const char* cmd, const char* name);
 int hz_cli_operating_point(const char* cmd, hz_cli_model* cm, double at, hz_point_options* o,
                            double* y, hz_static_report* rep, hz_error* err);
 void hz_cli_json_string(FILE* f, const char* s);
-/* Run gnuplot on a script; 0 or -1 (its messages go to stderr). */
-int hz_cli_gnuplot(const char* cmd, const char* script);
 /* "png" or "svg" from a figure name, or NULL with a message. */
 const char* hz_cli_figure_kind(const char* cmd, const char* out);
 

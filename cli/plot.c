@@ -19,6 +19,8 @@
 
 
 #include "cli.h"
+#include "figures.h"
+#include "gnuplot.h"
 #include "hertz_analysis.h"
 #include "hertz_io.h"
 
@@ -58,19 +60,13 @@ static const char* HELP =
     "With --trend: RMS and the envelope amplitude at ELEMENT.KEY (from each sidecar) against the\n"
     "parameter PARAM, one point per file, like the paper's Figures 6-8.  Needs gnuplot.\n";
 
-static int run_gnuplot(const char* script) {
-  char cmd[5000];
-  snprintf(cmd, sizeof cmd, "gnuplot '%s' 2>&1", script);
-  FILE* p = popen(cmd, "r");
-  if (!p) return -1;
-  char line[512];
-  int noisy = 0;
-  while (fgets(line, sizeof line, p)) {
-    if (!noisy++) fputs("hertz plot: gnuplot says:\n", stderr);
-    fputs(line, stderr);
-  }
-  int st = pclose(p);
-  return st == 0 ? 0 : -1;
+/* trend rows (parameter, rms, amplitude), in the order of the parameter */
+typedef struct trend_row {
+  double p, rms, amp;
+} trend_row;
+static int by_param(const void* a, const void* b) {
+  double x = ((const trend_row*)a)->p, y = ((const trend_row*)b)->p;
+  return (x > y) - (x < y);
 }
 
 static int wanted(const mark* m, const char* keys) {
@@ -114,23 +110,19 @@ int hz_cmd_plot(int argc, char** argv) {
     return hz_cli_usage_error("plot", "--out must end in .png or .svg, got '%s'", out);
   if (trend && !at) return hz_cli_usage_error("plot", "--trend needs --at ELEMENT.KEY%s", "");
 
-  char dir[] = "/tmp/hertz-plot-XXXXXX";
-  if (!mkdtemp(dir)) {
-    fprintf(stderr, "hertz: error: cannot make a temporary folder: %s\n", strerror(errno));
-    return 3;
-  }
-  char script[256], path[320];
+  char dir[64];
+  if (hz_gp_tmpdir(dir, sizeof dir, "plot")) return 3;
+  char script[96], path[128];
   snprintf(script, sizeof script, "%s/plot.gp", dir);
   FILE* gp = fopen(script, "w");
-  if (!gp) return 3;
-  fprintf(gp, "set terminal %s size 1100,%d font 'sans,10'\nset termoption noenhanced\nset output '%s'\n",
-          svg ? "svg" : "pngcairo", trend ? 500 : 900, out);
-  fprintf(gp, "set grid\nset key top right\n");
-  int rc = 0;
-  if (trend) {
-    /* one point per file: parameter value, rms, envelope amplitude at the frequency */
-    snprintf(path, sizeof path, "%s/trend.dat", dir);
-    FILE* d = fopen(path, "w");
+  int rc = gp ? 0 : 3, werr = !gp; /* werr: writing the figure's files failed */
+  const char* kind = svg ? "svg" : "pngcairo";
+  if (rc) {
+  } else if (trend) {
+    /* one point per file: parameter value, rms, envelope amplitude at the frequency; drawn in
+     * the order of the parameter */
+    trend_row* row = calloc((size_t)nf, sizeof *row);
+    if (!row) rc = 4;
     for (int k = 0; k < nf && !rc; k++) {
       double *t = NULL, *x = NULL, pv = NAN;
       long n;
@@ -155,68 +147,71 @@ int hz_cmd_plot(int argc, char** argv) {
       hz_signal_statistics(x, n, &st);
       hz_spectrum env;
       hz_envelope_spectrum(x, n, 1.0 / (t[1] - t[0]), lo, hi, &env);
-      fprintf(d, "%.10g %.10g %.10g\n", pv, st.rms, hz_spectrum_peak(&env, harmonic * f0, 1, NULL));
+      row[k] = (trend_row){pv, st.rms, hz_spectrum_peak(&env, harmonic * f0, 1, NULL)};
       hz_spectrum_free(&env);
       free(t);
       free(x);
     }
-    fclose(d);
-    fprintf(gp, "set multiplot layout 1,2 title '%s: %s against %s'\n", chan, at, trend);
-    /* one point per parameter value, in order */
-    fprintf(gp, "set xlabel '%s'\nset ylabel 'RMS'\nplot '< sort -g %s' u 1:2 w lp pt 7 t 'RMS'\n", trend, path);
-    fprintf(gp, "set ylabel 'envelope amplitude'\nplot '< sort -g %s' u 1:3 w lp pt 7 t '%d x %s'\n", path,
-            harmonic, at);
-    fprintf(gp, "unset multiplot\n");
+    snprintf(path, sizeof path, "%s/trend.dat", dir);
+    FILE* d = rc ? NULL : fopen(path, "w");
+    if (d) {
+      qsort(row, (size_t)nf, sizeof *row, by_param);
+      for (int k = 0; k < nf; k++) fprintf(d, "%.10g %.10g %.10g\n", row[k].p, row[k].rms, row[k].amp);
+      hz_fig_trend s = {.terminal = kind, .out = out, .data = path, .channel = chan, .at = at,
+                        .param = trend, .harmonic = harmonic};
+      if (fclose(d) | hz_fig_trend_script(gp, &s)) rc = 3, werr = 1;
+    } else if (!rc) {
+      rc = 3, werr = 1;
+    }
+    free(row);
   } else {
-    fprintf(gp, "set multiplot layout 3,1 title '%s'\n", chan);
     mark* mk;
     int nm = hz_cli_sidecar_freqs(files[0], &mk, NULL, NULL);
     if (nm < 0) rc = 1;
-    char* plots[3] = {NULL, NULL, NULL}; /* the plot commands, one clause per file */
+    const char* label[MAX_FILES];
     for (int k = 0; k < nf && !rc; k++) {
       double *t = NULL, *x = NULL;
       long n;
+      label[k] = base(files[k]);
       if ((rc = load_channel(files[k], chan, &t, &x, &n))) break;
       double fs = 1.0 / (t[1] - t[0]);
       hz_spectrum sp, env;
       hz_amplitude_spectrum(x, n, fs, &sp);
       hz_envelope_spectrum(x, n, fs, lo, hi, &env);
       const char* what[3] = {"wave", "spec", "env"};
-      for (int w = 0; w < 3; w++) {
-        snprintf(path, sizeof path, "%s/%s%d.dat", dir, what[w], k);
-        FILE* d = fopen(path, "w");
+      for (int w = 0; w < 3 && !rc; w++) {
+        FILE* d = hz_fig_signal_data(path, sizeof path, dir, what[w], k) ? NULL : fopen(path, "w");
+        if (!d) {
+          rc = 3, werr = 1;
+          break;
+        }
         if (w == 0) {
           for (long i = 0; i < n && (!tmax || t[i] - t[0] <= tmax); i++) fprintf(d, "%.9g %.9g\n", t[i], x[i]);
         } else {
-          const hz_spectrum* s = w == 1 ? &sp : &env;
-          for (int i = 1; i < s->nbin; i++) fprintf(d, "%.9g %.9g\n", i * s->df, s->amp[i]);
+          const hz_spectrum* sv = w == 1 ? &sp : &env;
+          for (int i = 1; i < sv->nbin; i++) fprintf(d, "%.9g %.9g\n", i * sv->df, sv->amp[i]);
         }
-        fclose(d);
-        char* more = hz_cli_printf("%s%s'%s' u 1:2 w l lw 1 t '%s'", plots[w] ? plots[w] : "", k ? ", " : "",
-                                   path, base(files[k]));
-        if (!more) rc = 4;
-        free(plots[w]);
-        plots[w] = more;
+        if (fclose(d)) rc = 3, werr = 1;
       }
       hz_spectrum_free(&sp);
       hz_spectrum_free(&env);
       free(t);
       free(x);
     }
+    hz_fig_mark* marks = nm > 0 ? calloc((size_t)nm, sizeof *marks) : NULL;
+    int nmark = 0;
+    if (!rc && nm > 0 && !marks) rc = 4;
     if (!rc) {
       double emax = fmax_hz > 0 ? fmax_hz : 0;
       if (emax <= 0)
         for (int j = 0; j < nm; j++)
           if (wanted(&mk[j], keys) && strcmp(mk[j].key, "GMF") != 0) emax = fmax(emax, 3.2 * mk[j].hz);
       if (emax <= 0) emax = 500;
-      fprintf(gp, "set xlabel 't (s)'\nset ylabel '%s'\nplot %s\n", chan, plots[0]);
-      fprintf(gp, "set xlabel 'frequency (Hz)'\nset ylabel 'amplitude'\nset logscale y\nset format y '10^{%%L}'\nset termoption enhanced\nplot %s\nunset logscale y\nset format y '%%g'\nset termoption noenhanced\n", plots[1]);
       /* mark the faulty elements' frequencies (and the mesh's); all when nothing is faulty;
        * a frequency already marked is not marked again */
       int any_faulty = 0;
       for (int j = 0; j < nm; j++) any_faulty |= mk[j].faulty;
-      int lab = 1;
-      for (int j = 0; j < nm; j++) {
+      for (int j = 0; j < nm && !rc; j++) {
         if (!wanted(&mk[j], keys) || mk[j].hz <= 0 || mk[j].hz > emax) continue;
         if (any_faulty && !mk[j].faulty && strcmp(mk[j].key, "GMF") != 0) continue;
         int dup = 0;
@@ -224,29 +219,27 @@ int hz_cmd_plot(int argc, char** argv) {
           dup |= fabs(mk[q].hz - mk[j].hz) < 1e-6 * mk[j].hz && wanted(&mk[q], keys) &&
                  (!any_faulty || mk[q].faulty);
         if (dup) continue;
-        fprintf(gp, "set arrow %d from %.6g, graph 0 to %.6g, graph 1 nohead dt 2 lc rgb '#aa3333'\n", lab, mk[j].hz, mk[j].hz);
         char lb[96];
-        fprintf(gp, "set label %d '%s %.1f' at %.6g, graph %.2f rotate by 90 offset 0.6,0 font ',8' tc rgb '#aa3333'\n",
-                lab, label_of(&mk[j], lb, sizeof lb), mk[j].hz, mk[j].hz, 0.55 + 0.1 * (lab % 4));
-        lab++;
+        char* text = hz_cli_printf("%s %.1f", label_of(&mk[j], lb, sizeof lb), mk[j].hz);
+        if (!text) rc = 4;
+        marks[nmark++] = (hz_fig_mark){text, mk[j].hz};
       }
-      fprintf(gp, "set xrange [0:%g]\nset xlabel 'frequency (Hz), envelope of %g-%g Hz'\nset ylabel 'envelope amplitude'\nplot %s\n",
-              emax, lo, hi, plots[2]);
-      fprintf(gp, "unset multiplot\n");
+      hz_fig_signal s = {.terminal = kind, .out = out, .dir = dir, .channel = chan, .nfile = nf,
+                         .file_label = label, .mark = marks, .nmark = nmark, .emax = emax,
+                         .lo = lo, .hi = hi};
+      if (!rc && hz_fig_signal_script(gp, &s)) rc = 3, werr = 1;
     }
-    for (int w = 0; w < 3; w++) free(plots[w]);
+    for (int j = 0; j < nmark; j++) free((char*)marks[j].text);
+    free(marks);
     hz_cli_freqs_free(mk, nm);
   }
-  fclose(gp);
-  if (!rc && run_gnuplot(script)) {
+  if (gp && fclose(gp) && !rc) rc = 3, werr = 1;
+  if (werr) fprintf(stderr, "hertz: error: cannot write the figure's data or script in %s\n", dir);
+  if (!rc && hz_cli_gnuplot("plot", script)) {
     fprintf(stderr, "hertz: error: gnuplot failed (is it installed? scripts/setup.sh installs gnuplot-nox)\n");
     rc = 3;
   }
-  /* clean the temporary folder */
-  char cmd[400];
-  snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
-  if (system(cmd)) {
-  }
+  hz_gp_rmdir(dir);
   if (!rc) printf("wrote %s\n", out);
   return rc;
 }

@@ -75,19 +75,6 @@ void hz_cli_json_string(FILE* f, const char* s) {
   fputc('"', f);
 }
 
-int hz_cli_gnuplot(const char* cmd, const char* script) {
-  char line[1200];
-  snprintf(line, sizeof line, "gnuplot '%s' 2>&1", script);
-  FILE* p = popen(line, "r");
-  if (!p) return -1;
-  int noisy = 0;
-  while (fgets(line, sizeof line, p)) {
-    if (!noisy++) fprintf(stderr, "hertz %s: gnuplot says:\n", cmd);
-    fputs(line, stderr);
-  }
-  return pclose(p) == 0 ? 0 : -1;
-}
-
 const char* hz_cli_figure_kind(const char* cmd, const char* out) {
   size_t n = strlen(out);
   if (n > 4 && strcmp(out + n - 4, ".svg") == 0) return "svg";
