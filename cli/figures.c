@@ -40,11 +40,12 @@ int hz_fig_frf_script(FILE* gp, const hz_fig_frf* s) {
   head(gp, s->terminal, 1000, 700, s->out);
   fputs("set multiplot layout 2,1 title ", gp);
   int rc = hz_gp_strf(gp, "%s: accelerance %s -> %s", s->model, s->input, s->output);
-  fputc('\n', gp);
+  fputs(" noenhanced\n", gp);
   /* the same frame columns in both panels: a frequency is at the same x in each */
   fprintf(gp, "set lmargin at screen %.2f\nset rmargin at screen %.2f\n", HZ_FIG_FRF_LMARGIN,
           HZ_FIG_FRF_RMARGIN);
-  fputs("set grid\nset key top left\n", gp);
+  /* the key where the curve is low: left of the first mode on a log axis */
+  fprintf(gp, "set grid\nset key top %s\n", s->log_freq ? "left" : "right");
   if (s->log_freq) fputs("set logscale x\nset format x '%g'\n", gp);
   fprintf(gp, "set xrange [%.10g:%.10g]\nset logscale y\nset format y '%%g'\nset ylabel ", s->lo,
           s->hi);
@@ -184,8 +185,8 @@ int hz_fig_signal_script(FILE* gp, const hz_fig_signal* s) {
     fprintf(gp, "set label %d ", n);
     hz_gp_str(gp, s->mark[j].text);
     /* hanging down from the top of the frame, so that it stays inside the panel */
-    fprintf(gp, " at %.6g, graph 0.98 right rotate by 90 offset 0.6,0 font ',8' tc rgb '#aa3333' "
-                "noenhanced\n",
+    fprintf(gp, " noenhanced at %.6g, graph 0.98 right rotate by 90 offset 0.6,0 font ',8' tc rgb "
+                "'#aa3333'\n",
             f);
   }
   fprintf(gp, "set xrange [0:%.10g]\nset xlabel ", s->emax);
@@ -201,7 +202,7 @@ int hz_fig_trend_script(FILE* gp, const hz_fig_trend* s) {
   head(gp, s->terminal, 1100, 500, s->out);
   fputs("set grid\nset key top right\nset multiplot layout 1,2 title ", gp);
   int rc = hz_gp_strf(gp, "%s: %s against %s", s->channel, s->at, s->param);
-  fputc('\n', gp);
+  fputs(" noenhanced\n", gp);
   set_text(gp, "xlabel", s->param);
   fputs("set ylabel 'RMS'\nplot ", gp);
   hz_gp_path(gp, s->data);

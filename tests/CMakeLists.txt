@@ -79,3 +79,8 @@ add_test(NAME lin_parker COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lin_parker_tes
 add_test(NAME linear_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/linear_cli_test.sh $<TARGET_FILE:hertz> ${PROJECT_SOURCE_DIR})
 hertz_test(test_tables)
 hertz_test(test_spec_build)
+# the figures' gnuplot path: the escaper, file names, the launcher and the script writers
+hertz_test(test_gnuplot)
+target_sources(test_gnuplot PRIVATE ${PROJECT_SOURCE_DIR}/cli/gnuplot.c ${PROJECT_SOURCE_DIR}/cli/figures.c)
+target_include_directories(test_gnuplot PRIVATE ${PROJECT_SOURCE_DIR}/cli)
+add_test(NAME figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/figures_test.sh $<TARGET_FILE:hertz> ${PROJECT_SOURCE_DIR})

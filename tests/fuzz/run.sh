@@ -24,7 +24,7 @@ while [ $# -gt 0 ]; do
     *) harnesses+=("$1"); shift ;;
   esac
 done
-[ ${#harnesses[@]} -gt 0 ] || harnesses=(lua set sweep sidecar csv npy)
+[ ${#harnesses[@]} -gt 0 ] || harnesses=(lua set sweep sidecar csv npy plot)
 flags="-fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow,integer -fno-sanitize-recover=all"
 flags="$flags -fsanitize-ignorelist=$src/tests/ubsan_ignore.txt -fno-omit-frame-pointer"
 if [ ! -f "$build/CMakeCache.txt" ]; then
