@@ -129,7 +129,9 @@ static int campbell_figure(const char* fig, const char* kind, const char* model,
                        .top = top, .npoint = np, .nmode = nmode, .nline = L->n, .ncross = ncross,
                        .line_name = names, .band_lo = band_lo, .band_hi = band_hi};
   int bad = !d || !x || !gp || hz_fig_campbell_script(gp, &s);
-  bad |= (d && fclose(d)) | (x && fclose(x)) | (gp && fclose(gp));
+  if (d && fclose(d)) bad = 1;
+  if (x && fclose(x)) bad = 1;
+  if (gp && fclose(gp)) bad = 1;
   if (bad)
     fprintf(stderr, "hertz: error: cannot write the figure's script in %s\n", dir);
   else if ((bad = hz_cli_gnuplot("campbell", script)))

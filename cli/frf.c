@@ -164,7 +164,8 @@ int hz_cmd_frf(int argc, char** argv) {
                     .input = in_name, .output = out_name, .unit = unit, .per = per, .lo = lo,
                     .hi = hi, .log_freq = log_freq, .modes = r.freq_hz, .nmode = r.nmode};
     int bad = !d || !gp || hz_fig_frf_script(gp, &s);
-    bad |= (d && fclose(d)) | (gp && fclose(gp));
+    if (d && fclose(d)) bad = 1;
+    if (gp && fclose(gp)) bad = 1;
     if (bad)
       fprintf(stderr, "hertz: error: cannot write the figure's script in %s\n", dir);
     else if ((bad = hz_cli_gnuplot("frf", script)))
