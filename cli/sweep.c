@@ -162,7 +162,7 @@ static const char* HELP =
     "case, and manifest.csv (one row per case: id, file, status, fault label, every parameter,\n"
     "solver statistics, error message).  --jobs: worker threads (default: all cores).  An\n"
     "interrupted sweep resumes with the same command.  --shard I/N runs the cases with\n"
-    "id %% N == I (0 <= I < N) for batch schedulers; --merge DIR then writes manifest.csv once\n"
+    "id % N == I (0 <= I < N) for batch schedulers; --merge DIR then writes manifest.csv once\n"
     "every shard's records are in DIR.  --dry-run validates every case and lists the axes.\n"
     "See docs/datasets.md for the sweep file.\n";
 

@@ -21,7 +21,7 @@ static const hze_param params[NPARAM] = {
 };
 
 typedef struct force {
-  int dof;
+  int dof, torque; /* torque: on a rotation, the same value also as output "torque" */
   double value, amp, omega, phase;
 } force;
 
@@ -35,7 +35,11 @@ static int declare(hze_build* b, void** impl) {
   s->amp = hze_real(b, P_AMP);
   s->omega = 2.0 * M_PI * hze_real(b, P_FREQ);
   s->phase = hze_real(b, P_PHASE);
-  hze_output(b, "force", hze_dof_kind_of(b, s->dof) == HZE_ANGLE ? "N*m" : "N");
+  /* on a rotation the generalized force is a torque: "force" (N*m) stays the name scripts use,
+   * "torque" names it truly */
+  s->torque = hze_dof_kind_of(b, s->dof) == HZE_ANGLE;
+  hze_output(b, "force", s->torque ? "N*m" : "N");
+  if (s->torque) hze_output(b, "torque", "N*m");
   return 0;
 }
 
@@ -48,7 +52,9 @@ static void forces(const void* impl, const hze_eval* ev, double* f, double* g) {
 }
 
 static void outputs(const void* impl, const hze_eval* ev, double* out) {
-  out[0] = value(impl, ev->t);
+  const force* s = impl;
+  out[0] = value(s, ev->t);
+  if (s->torque) out[1] = out[0];
 }
 
 const hze_type hze_force_type = {

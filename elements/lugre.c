@@ -35,6 +35,7 @@ static const hze_param params[NPARAM] = {
 typedef struct lugre {
   int a, b; /* local DOF index, or HZE_GROUND */
   double fc, dfs, vs, s0, s1, s2;
+  int torque; /* between rotations: the friction force also as output "torque" */
 } lugre;
 
 static int check(hze_build* b) {
@@ -67,6 +68,8 @@ static int declare(hze_build* b, void** impl) {
   if (g != HZE_GROUND) hze_state_reads(b, z, g), hze_state_drives(b, z, g);
   hze_output(b, "force", ang ? "N*m" : "N");
   hze_output(b, "z", ang ? "rad" : "m");
+  s->torque = ang; /* "force" stays the name scripts use, "torque" names it truly */
+  if (ang) hze_output(b, "torque", "N*m");
   return 0;
 }
 
@@ -127,6 +130,7 @@ static void outputs(const void* impl, const hze_eval* ev, double* out) {
   const lugre* s = impl;
   out[0] = eval(s, rel_velocity(s, ev), ev->z[0]).f;
   out[1] = ev->z[0];
+  if (s->torque) out[2] = out[0];
 }
 
 /* the bristles' stored energy, 1/2 sigma0 z^2 */

@@ -28,6 +28,7 @@ typedef struct prescribed {
   int dof;
   double w0, a;
   double depth, wm, ph;
+  int torque; /* on a rotation, the multiplier also as output "torque" */
 } prescribed;
 
 static int declare(hze_build* b, void** impl) {
@@ -42,7 +43,9 @@ static int declare(hze_build* b, void** impl) {
   s->wm = 2.0 * M_PI * hze_real(b, P_FREQ);
   s->ph = hze_real(b, P_PHASE);
   hze_constraint(b);
-  hze_output(b, "force", hze_dof_kind_of(b, s->dof) == HZE_ANGLE ? "N*m" : "N");
+  s->torque = hze_dof_kind_of(b, s->dof) == HZE_ANGLE; /* "force" stays, "torque" names it */
+  hze_output(b, "force", s->torque ? "N*m" : "N");
+  if (s->torque) hze_output(b, "torque", "N*m");
   return 0;
 }
 
@@ -61,8 +64,9 @@ static void jacobian(const void* impl, const hze_eval* ev, hze_jac* jac) {
 }
 
 static void outputs(const void* impl, const hze_eval* ev, double* out) {
-  (void)impl;
+  const prescribed* s = impl;
   out[0] = ev->lambda ? ev->lambda[0] : 0.0;
+  if (s->torque) out[1] = out[0];
 }
 
 const hze_type hze_prescribed_speed_type = {

@@ -66,6 +66,9 @@ typedef enum hze_param_kind {
 #define HZE_MIN_EXCLUSIVE 2u  /* value must be > min (otherwise >= min) */
 #define HZE_MAX_EXCLUSIVE 4u  /* value must be < max */
 #define HZE_MAY_BE_GROUND 8u  /* HZE_DOF / HZE_BODY: may be absent or "ground" */
+#define HZE_REQUIRED_WHEN 16u /* has a default or may be absent, but is required in some
+                               configurations, which `check` enforces: the doc ends with
+                               "; required WHEN" naming them (`hertz elements` shows it) */
 
 typedef struct hze_param {
   const char* name;     /* key in the Lua table */
