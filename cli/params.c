@@ -29,11 +29,10 @@ int hz_cmd_params(int argc, char** argv) {
   printf("%-20s %-14s %-14s %-10s %s\n", "name", "value", "default", "unit", "description");
   for (int i = 0; i < m->nparam; i++) {
     const hz_model_param* p = &m->param[i];
-    char doc[600];
-    snprintf(doc, sizeof doc, "%s%s%s%s", p->doc, p->choices ? " (" : "",
-             p->choices ? p->choices : "", p->choices ? ")" : "");
-    printf("%-20s %-14s %-14s %-10s %s\n", p->name, p->value, p->fallback, *p->unit ? p->unit : "-",
-           doc);
+    /* the whole doc, however long (a preset list names every preset's source) */
+    printf("%-20s %-14s %-14s %-10s %s%s%s%s\n", p->name, p->value, p->fallback,
+           *p->unit ? p->unit : "-", p->doc, p->choices ? " (" : "", p->choices ? p->choices : "",
+           p->choices ? ")" : "");
   }
   hz_cli_unload(&cm);
   return 0;

@@ -33,7 +33,8 @@ local function cwru_rpm(h) -- the rig's published speeds, linear between them
   return t[i + 1] + (t[i + 2] - t[i + 1]) * (h - i)
 end
 local bearing   = param{name = "bearing", default = "6205", choices = bearings.names(),
-                        doc = "bearing preset (models/lib/bearings.lua)"}
+                        doc = "bearing preset (models/lib/bearings.lua; its type follows the name) -- "
+                              .. bearings.describe()}
 local speed     = param{name = "speed_rpm", default = cwru and cwru_rpm(hp) or 1500, unit = "rpm", min = 1,
                         doc = "shaft speed"}
 local load      = param{name = "radial_load_N", default = 1000, unit = "N", min = 0,
@@ -50,8 +51,9 @@ local profile   = param{name = "defect_profile", default = "rect", choices = {"r
                         doc = "drop across the pit"}
 local clearance = param{name = "clearance_um", default = 10, unit = "um", min = 0, doc = "diametral clearance"}
 local zeta      = param{name = "contact_zeta", default = 0.05, min = 0, doc = "ball contact damping ratio at 5 um"}
-local btype     = param{name = "bearing_type", default = "ball", choices = {"ball", "roller"},
-                        doc = "ball, or roller: the cylindrical roller preset of the same envelope (6205 -> NU205)"}
+local btype     = param{name = "bearing_type", default = "auto", choices = {"auto", "ball", "roller"},
+                        doc = "auto: the type of the `bearing` preset; ball or roller: the preset of that "
+                              .. "type with the same envelope (6205 -> NU205), an error when there is none"}
 local slip      = param{name = "slip", default = 0, min = 0, max = 0.2,
                         doc = "RMS random fluctuation of the cage speed (fraction; 0.01-0.02 is typical)"}
 local seed      = param{name = "seed", default = 1, min = 0, doc = "seed of the random slip"}
@@ -71,6 +73,22 @@ local aa_hz     = param{name = "antialias_hz", default = cwru and 4800 or 0, uni
                         doc = "the acquisition's anti-alias filter on the accelerometer (4th-order Butterworth; 0: none)"}
 param{name = "noise_rms", default = cwru and 0.3 or 0, unit = "m/s^2", min = 0,
       doc = "absolute noise floor of the sensor channel, added by hertz run and hertz sweep"}
+
+-- the preset that runs: a preset name selects its own type; a type asked for explicitly selects
+-- the preset of that type with the same envelope, and no such preset is an error
+local kind = btype == "auto" and bearings.kind(bearing) or btype
+local chosen = bearings.counterpart(bearing, kind)
+if not chosen then
+  local p = bearings.get(bearing)
+  error(string.format("bearing = %s, bearing_type = %s: no %s bearing preset has the envelope of %s "
+                      .. "(%g x %g x %g mm); bearing_type = auto runs %s itself, a %s bearing",
+                      bearing, btype, kind, bearing, p.bore * 1e3, p.outer_diameter * 1e3,
+                      p.width * 1e3, bearing, bearings.kind(bearing)))
+end
+if chosen ~= bearing then
+  print(string.format("bearing_type = %s: %s runs as %s, the %s preset of its envelope", btype,
+                      bearing, chosen, kind))
+end
 
 local Ks, Cs = 5e7, 300     -- shaft to journal (inner race), N/m, N*s/m
 local Kh, Ch = 5e6, 200     -- housing to ground
@@ -97,8 +115,8 @@ local function station(tag, with_defects)
   spring{name = "shaft_" .. tag .. "_y", a = shaft.y, b = journal.y, k = Ks, c = Cs}
   spring{name = "mount_" .. tag .. "_x", a = housing.x, k = Kh, c = Ch}
   spring{name = "mount_" .. tag .. "_y", a = housing.y, k = Kh, c = Ch}
-  local construct = btype == "roller" and roller_bearing or ball_bearing
-  construct(bearings.with(bearings.as(bearing, btype), {
+  local construct = kind == "roller" and roller_bearing or ball_bearing
+  construct(bearings.with(chosen, {
     name = "bearing_" .. tag, inner = journal, outer = housing, shaft = shaft.theta,
     clearance = um(clearance), zeta = zeta, defects = with_defects and defects or {},
     slip = slip, seed = seed}))
@@ -128,7 +146,7 @@ end
 channel{name = "housing_x_acc", dof = housing_t.x, quantity = "acceleration"}
 channel{name = "shaft_speed", dof = shaft.theta, quantity = "velocity"}
 channel{name = "test_fy", element = "bearing_test", output = "fy"}
-local re = btype == "roller" and "roller" or "ball"   -- the element's output names
+local re = kind   -- the element's output names: "rollers_in_contact" or "balls_in_contact"
 channel{name = "test_balls", element = "bearing_test", output = re .. "s_in_contact"}
 channel{name = "test_qmax", element = "bearing_test", output = "max_" .. re .. "_load"}
 channel{name = "test_on_defect", element = "bearing_test", output = re .. "s_on_defect"}

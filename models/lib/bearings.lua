@@ -6,6 +6,8 @@
 --
 -- Add your own with bearings.define{name=..., n_balls=..., ball_diameter=..., pitch_diameter=...}.
 -- Groove factors default to 0.52 (physics.md 3.1; the seed gives none).
+-- Every preset says where its internal geometry comes from (`source`, bearings.source(name)):
+-- catalogues publish the envelope and the load ratings, not the rolling-element set.
 local M = {}
 
 local presets = {
@@ -85,6 +87,50 @@ for name, p in pairs(rollers) do
 end
 for _, k in ipairs{"n_rollers", "roller_diameter", "roller_length"} do element_keys[k] = true end
 
+-- Catalogue-true ball sets beside the paper's: the ball count and diameter of the common 6207 and
+-- 6304 (9 balls of 7/16 in, 7 balls of 3/8 in) on the paper's pitch circles.  Their ISO 281 basic
+-- dynamic ratings, 25.7 and 15.9 kN, are the catalogues' (tests/test_metadata.c); the paper's sets
+-- rate 18.2 and 14.2 kN, 28 % and 11 % low, so they are not the catalogue bearings.
+presets["6207-cat"] = {bore = 35e-3, outer_diameter = 72e-3, width = 17e-3,
+                       n_balls = 9, ball_diameter = 11.1125e-3, pitch_diameter = 53.5e-3}
+presets["6304-cat"] = {bore = 20e-3, outer_diameter = 52e-3, width = 15e-3,
+                       n_balls = 7, ball_diameter = 9.525e-3, pitch_diameter = 36e-3}
+
+-- Where each preset's rolling-element set comes from (shown by `hertz params` and the docs).
+local sources = {
+  ["6205"] = "the public drive-end test rig's published geometry (catalogue-true)",
+  ["6207"] = "Zeng et al. 2025, Tables 2-3: the reference paper's ball sets, not the catalogue's",
+  ["6304"] = "Zeng et al. 2025, Tables 2-3: the reference paper's ball sets, not the catalogue's",
+  ["6207-cat"] = "the catalogue's ball set (its ISO 281 rating is the catalogue's)",
+  ["6304-cat"] = "the catalogue's ball set (its ISO 281 rating is the catalogue's)",
+}
+for name in pairs(rollers) do
+  sources[name] = "estimate: the catalogue envelope and rating, the roller set fitted to the "
+                  .. "rating (+-8 % in frequency)"
+end
+for name, text in pairs(sources) do
+  if presets[name] and not presets[name].source then presets[name].source = text end
+end
+
+-- Where the preset's set comes from: its `source` (bearings.define may give one).
+function M.source(name)
+  return M.get(name).source or "defined by the model (bearings.define), no source given"
+end
+
+-- One line for a model's `bearing` parameter: every preset with its source, the presets of one
+-- source together ("6207, 6304: Zeng et al. ...").
+function M.describe(names)
+  local order, by = {}, {}
+  for _, n in ipairs(names or M.names()) do
+    local s = M.source(n)
+    if not by[s] then by[s] = {}; order[#order + 1] = s end
+    by[s][#by[s] + 1] = n
+  end
+  local parts = {}
+  for _, s in ipairs(order) do parts[#parts + 1] = table.concat(by[s], ", ") .. ": " .. s end
+  return table.concat(parts, "; ")
+end
+
 -- "ball" or "roller": which element a preset is for
 function M.kind(name)
   return M.get(name).kind or "ball"
@@ -94,7 +140,9 @@ end
 -- name itself when it already is of that kind.  So a model switches bearing type with
 --   local construct = kind == "roller" and roller_bearing or ball_bearing
 --   construct(bearings.with(bearings.as(preset, kind), {...}))
-function M.as(name, kind)
+-- bearings.counterpart(name, kind): the same, or nil when there is none.  Among several of the
+-- same envelope the first in name order wins ("6207" before "6207-cat").
+function M.counterpart(name, kind)
   local p = M.get(name)
   if (p.kind or "ball") == kind then return name end
   for _, other in ipairs(M.names()) do
@@ -104,6 +152,13 @@ function M.as(name, kind)
       return other
     end
   end
+  return nil
+end
+
+function M.as(name, kind)
+  local p = M.get(name)
+  local found = M.counterpart(name, kind)
+  if found then return found end
   error(string.format("no %s bearing preset has the envelope of %s (%g x %g x %g mm)", kind, name,
                       p.bore * 1e3, p.outer_diameter * 1e3, p.width * 1e3), 2)
 end
