@@ -3,6 +3,7 @@
 # rebuilds, runs the tests that should notice, and reports which mutants survive.  A surviving
 # mutant is a behaviour no test pins down.  Not part of `make test` (it rebuilds ~25 times).
 #   usage: tests/mutate.sh [BUILD_DIR]      (default: build; restored and rebuilt at the end)
+#   MUTATE_ONLY=REGEX tests/mutate.sh       runs only the mutants whose description matches
 set -u
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -42,6 +43,32 @@ elements/gear_mesh.c@s/"GMF", s->t\[0\]\.z \* fp/"GMF", s->t[1].z * fp/@test_gea
 elements/gear_mesh.c@s/H\[L_TC\]\[L_TC\] = -\(c\.lever\[0\] \* c\.n\[0\] \+ c\.lever\[1\] \* c\.n\[1\]\);/H[L_TC][L_TC] = 0;/@^cli$@carried mesh: geometric stiffness of the turning line
 elements/gear_mesh.c@s/\(bb == L_TC \? -c\.dk \* d : 0\.0\)/(bb == L_TC ? 0.0 : 0.0)/@^cli$@carried mesh: stiffness phase against the carrier angle
 elements/linear_coupling.c@s/return 0\.5 \* s->k \* d \* d;/return s->k * d * d;/@test_linear@spring energy
+elements/roller_bearing.c@s/"k_race_contact", s->k1,/"k_race_contact", s->k,/@test_metadata@metadata: k_race_contact published as the combined K
+elements/roller_bearing.c@s/"k_contact", s->k, "N\/m\^\(10\/9\)"/"k_contact", s->k1, "N\/m^(10\/9)"/@test_metadata@metadata: roller k_contact published as one race's
+elements/roller_bearing.c@s/s->k1 = s->k \* pow\(2\.0, 10\.0 \/ 9\.0\);/s->k1 = s->k;/@test_metadata@metadata: a given K's race contact not 2^(10/9) K
+elements/roller_bearing.c@s/"c_contact", s->c,/"c_contact", 1.1 * s->c,/@test_metadata@metadata: roller c_contact +10 %
+elements/roller_bearing.c@s/"slip", s->slip, ""/"slip", 2 * s->slip, ""/@test_metadata@metadata: roller slip doubled
+elements/ball_bearing.c@s/"k_contact", s->k, "N\/m\^1\.5"/"k_contact", s->ki, "N\/m^1.5"/@test_metadata@metadata: ball k_contact published as the inner contact's
+elements/ball_bearing.c@s/"c_contact", s->c,/"c_contact", 0.9 * s->c,/@test_metadata@metadata: ball c_contact -10 %
+elements/ball_bearing.c@s/"ball_jitter", s->jitter,/"ball_jitter", 0.5 * s->jitter,/@test_metadata@metadata: ball_jitter halved
+elements/ball_bearing.c@s/"slip", s->slip, ""/"slip", 1.5 * s->slip, ""/@test_metadata@metadata: ball slip +50 %
+elements/rolling_bearing.c@s/"FTF", 0\.5 \* fr \* \(1 - gamma\)/"FTF", 0.5 * fr * (1 + gamma)/@test_metadata@metadata: FTF with 1 + gamma
+elements/rolling_bearing.c@s/"BPFI", 0\.5 \* g->n \* fr \* \(1 \+ gamma\)/"BPFI", 0.5 * g->n * fr/@test_metadata@metadata: BPFI without the cage term
+elements/rolling_bearing.c@s/"2BSF", g->dm \* fr \/ g->d/"2BSF", g->dm * fr \/ (2 * g->d)/@test_metadata@metadata: 2BSF as BSF
+elements/rolling_bearing.c@s/pits\[k\]\.drop \* 1e6/pits[k].drop * 1e3/@test_metadata@metadata: defect drop in mm labelled um
+elements/rolling_bearing.c@s/2 \* pits\[k\]\.half \* 180/pits[k].half * 180/@test_metadata@metadata: defect width angle halved
+elements/gear_mesh.c@s/fg = fabs\(ev->v\[s->tg\]\)/fg = fabs(ev->v[s->tp])/@test_metadata@metadata: f_gear from the pinion's speed
+elements/gear_mesh.c@s/"contact_ratio", s->eps/"contact_ratio", 1.02 * s->eps/@test_metadata@metadata: contact ratio +2 %
+elements/gear_mesh.c@s/"k_min", s->k_min/"k_min", s->k_mean/@test_metadata@metadata: k_min published as the mean
+elements/gear_mesh.c@s/"k_max", s->k_max/"k_max", 1.01 * s->k_max/@test_metadata@metadata: k_max +1 %
+elements/gear_mesh.c@s/"damping", s->cm/"damping", 2 * s->cm/@test_metadata@metadata: mesh damping doubled
+elements/gear_mesh.c@s/"f_carrier", fabs\(fc\)/"f_carrier", fabs(2 * fc)/@test_metadata@metadata: f_carrier doubled
+elements/gear_mesh.c@s/fabs\(ev->v\[s->tp\] \/ \(2 \* M_PI\) - fc\)/fabs(ev->v[s->tp] \/ (2 * M_PI))/@test_metadata@metadata: a carried mesh's GMF at the absolute speed
+elements/gear_mesh.c@s/o->sp\.ws \* 1e3, o->sp\.h \* 1e3/o->sp.h * 1e3, o->sp.ws * 1e3/@test_metadata@metadata: spall width and depth swapped
+elements/lowpass.c@s/1\.0 \/ \(2 \* M_PI \* s->tau\)/1.0 \/ s->tau/@test_metadata@metadata: lowpass cutoff in rad/s labelled Hz
+elements/force.c@s/if \(s->torque\) out\[1\] = out\[0\];/if (s->torque) out[1] = 0;/@test_metadata@output: a brake's torque not its value
+elements/motor.c@s/double T = s->t0 \+ s->dm \* \(w - ev->v\[s->dof\]\);/double T = s->t0 + s->dm * w;/@test_metadata|test_gearbox@output: motor torque ignores the speed
+elements/unbalance.c@s/out\[1\] = s->me \* w \* w \* sin\(a\);/out[1] = s->me * w * w * cos(a);/@test_metadata@output: unbalance fy with cos
 elements/linear_coupling.c@s/s->c \* \(side\(ev->v, s->a\) - side\(ev->v, s->b\)\);/s->c * side(ev->v, s->a);/@test_linear@damper ignores its second end
 EOF
 )
@@ -54,6 +81,12 @@ restore() { [ -n "${file:-}" ] && [ -f "$file.mutate-orig" ] && mv "$file.mutate
 trap 'restore; exit 130' INT TERM
 # the tests must pass on the code as it is, or a mutant would count as killed by a failure of
 # its own
+if [ -n "${MUTATE_ONLY:-}" ]; then
+  MUTANTS=$(while IFS='@' read -r f e t w; do
+    [ -n "$f" ] && [[ $w =~ $MUTATE_ONLY ]] && printf '%s@%s@%s@%s\n' "$f" "$e" "$t" "$w"
+  done <<<"$MUTANTS")
+  [ -n "$MUTANTS" ] || { echo "mutate.sh: no mutant matches '$MUTATE_ONLY'" >&2; exit 2; }
+fi
 all_tests=$(while IFS='@' read -r f e t w; do [ -n "$f" ] && printf '%s|' "$t"; done <<<"$MUTANTS")
 all_tests=${all_tests%|}
 if ! cmake --build "$build" -j2 >/dev/null 2>&1 || ! (cd "$build" && ctest --no-tests=error -R "^($all_tests)\$" >/dev/null 2>&1); then
