@@ -9,6 +9,8 @@
    "`name` (V by default)", "`name` (default V)" and "`a`, `b` ..., all off by default" against
    `hertz params MODEL`; in docs/elements/TYPE.md, every "`name` (default V)" against
    `hertz elements TYPE`.
+4. Every listed choice of every shipped model (`hertz params`' "(a|b|c)") compiles with no warning
+   (`hertz freqs --set NAME=VALUE`).
 
 usage: docs_test.py HERTZ SRC
 """
@@ -188,6 +190,33 @@ for fn in sorted(os.listdir(edir)):
 if stated < 8:
     bad(f"only {stated} stated defaults found: the patterns no longer match the docs")
 ok(f"{stated} defaults stated in README.md, docs/models.md and docs/elements/ match the program")
+
+# ---- 4. every listed choice of every shipped model compiles and means something -------------------
+# `hertz freqs` compiles the model (every element checked) and prints what it runs; a listed choice
+# that stops with an error, or warns, is a choice that does not mean what the list says.
+models = sorted(f"models/{f}" for f in os.listdir(os.path.join(SRC, "models")) if f.endswith(".lua"))
+models += sorted(f"models/examples/{f}" for f in os.listdir(os.path.join(SRC, "models", "examples"))
+                 if f.endswith(".lua"))
+tried = 0
+for model in models:
+    rc, out, err = hertz("params", model)
+    if rc != 0:
+        bad(f"hertz params {model}: {err.strip()}")
+        continue
+    for ln in out.splitlines()[1:]:
+        m = re.search(r"\(([^()|\s]+(?:\|[^()|\s]+)+)\)$", ln)
+        if not m:
+            continue
+        name = ln.split()[0]
+        for value in m.group(1).split("|"):
+            rc, fout, ferr = hertz("freqs", model, "--set", f"{name}={value}")
+            tried += 1
+            noise = [x for x in ferr.splitlines() if "warning" in x or "error" in x]
+            if rc != 0 or noise:
+                bad(f"{model} --set {name}={value}: status {rc}: {' / '.join(noise)[:300]}")
+if tried < 60:
+    bad(f"only {tried} listed choices found in the shipped models")
+ok(f"{tried} listed choices of the shipped models compile with no warning")
 
 print(f"docs_test: {failures} failure(s)")
 sys.exit(1 if failures else 0)
