@@ -69,6 +69,8 @@ elements/lowpass.c@s/1\.0 \/ \(2 \* M_PI \* s->tau\)/1.0 \/ s->tau/@test_metadat
 elements/force.c@s/if \(s->torque\) out\[1\] = out\[0\];/if (s->torque) out[1] = 0;/@test_metadata@output: a brake's torque not its value
 elements/motor.c@s/double T = s->t0 \+ s->dm \* \(w - ev->v\[s->dof\]\);/double T = s->t0 + s->dm * w;/@test_metadata|test_gearbox@output: motor torque ignores the speed
 elements/unbalance.c@s/out\[1\] = s->me \* w \* w \* sin\(a\);/out[1] = s->me * w * w * cos(a);/@test_metadata@output: unbalance fy with cos
+elements/lugre.c@s/if \(s->torque\) out\[2\] = out\[0\];/if (s->torque) out[2] = out[1];/@test_metadata@output: LuGre torque is its bristle state
+elements/prescribed_speed.c@s/if \(s->torque\) out\[1\] = out\[0\];/if (s->torque) out[1] = -out[0];/@test_metadata@output: prescribed-speed torque of the wrong sign
 elements/linear_coupling.c@s/s->c \* \(side\(ev->v, s->a\) - side\(ev->v, s->b\)\);/s->c * side(ev->v, s->a);/@test_linear@damper ignores its second end
 EOF
 )

@@ -398,6 +398,14 @@ static void test_outputs(void) {
       "motor{name = 'drive', dof = r.theta, torque = 1, slope = 2, speed = 10}\n"
       "unbalance{name = 'u', body = b, shaft = r.theta, unbalance = 1e-4, phase = 0.2}\n"
       "lowpass{name = 'lp', input = m1.x, tau = 1e-3}\n"
+      "lugre{name = 'fr', a = r.theta, Fc = 1, Fs = 1.5, vs = 0.1, sigma0 = 1e4, sigma1 = 10,"
+      " sigma2 = 0.2}\n"
+      "prescribed_speed{name = 'ps', dof = r2.theta, speed = 7.5}\n"
+      "channel{name = 'fr_force', element = 'fr', output = 'force'}\n"
+      "channel{name = 'fr_torque', element = 'fr', output = 'torque'}\n"
+      "channel{name = 'fr_z', element = 'fr', output = 'z'}\n"
+      "channel{name = 'ps_force', element = 'ps', output = 'force'}\n"
+      "channel{name = 'ps_torque', element = 'ps', output = 'torque'}\n"
       "channel{name = 'k1_force', element = 'k1', output = 'force'}\n"
       "channel{name = 'k1_defl', element = 'k1', output = 'deflection'}\n"
       "channel{name = 's1_torque', element = 's1', output = 'torque'}\n"
@@ -415,7 +423,12 @@ static void test_outputs(void) {
   const double x = 2e-3, xd = 0.1, th = 0.7, thd = 8.0, th2 = 0.4, thd2 = 7.5, zlp = 1.3e-3;
   double q[5] = {x, th, th2, 0, 0}, v[5] = {xd, thd, thd2, 0, 0};
   for (int i = 0; i < 5; i++) y[i] = q[i], y[m->ndof + i] = v[i];
-  y[m->zadr] = zlp;
+  const double zfr = 5e-5, lam = -2.25;
+  for (int e = 0; e < m->nelem; e++) {
+    if (strcmp(m->elem_name[e], "lp") == 0) y[m->zadr + m->elem_zadr[e]] = zlp;
+    if (strcmp(m->elem_name[e], "fr") == 0) y[m->zadr + m->elem_zadr[e]] = zfr;
+    if (strcmp(m->elem_name[e], "ps") == 0) y[m->lamadr + m->elem_conadr[e]] = lam;
+  }
   hz_error err = {0};
   hz_data* d = hz_data_new(m, &err);
   const double t = 0.05;
@@ -436,10 +449,21 @@ static void test_outputs(void) {
   CHECK_REL(out[hzt_channel(m, "u_fy")], 1e-4 * thd * thd * sin(th + 0.2), 1e-12,
             "unbalance fy = m e w^2 sin(theta + phase)");
   CHECK_REL(out[hzt_channel(m, "lp_y")], zlp, 1e-15, "lowpass output y is its state");
+  /* LuGre (physics.md 11): F = s0 z + s1 z' + s2 w, z' = w - s0 |w| z / g(w),
+   * g = Fc + (Fs - Fc) exp(-(w/vs)^2) */
+  double g = 1 + 0.5 * exp(-(thd / 0.1) * (thd / 0.1)), zd = thd - 1e4 * fabs(thd) * zfr / g;
+  double Ffr = 1e4 * zfr + 10 * zd + 0.2 * thd;
+  CHECK_REL(out[hzt_channel(m, "fr_force")], Ffr, 1e-12, "LuGre friction s0 z + s1 z' + s2 w");
+  CHECK_REL(out[hzt_channel(m, "fr_torque")], Ffr, 1e-12, "LuGre on a rotation: its torque");
+  CHECK_REL(out[hzt_channel(m, "fr_z")], zfr, 1e-15, "LuGre bristle state z");
+  CHECK_REL(out[hzt_channel(m, "ps_force")], lam, 1e-15, "prescribed speed: the multiplier");
+  CHECK_REL(out[hzt_channel(m, "ps_torque")], lam, 1e-15, "prescribed speed on a rotation: torque");
   /* units: a force on a rotation is in N*m, under either name */
   for (int e = 0; e < m->nelem; e++) {
-    if (strcmp(m->elem_name[e], "brake") && strcmp(m->elem_name[e], "f1")) continue;
-    int rot = strcmp(m->elem_name[e], "brake") == 0;
+    if (strcmp(m->elem_name[e], "brake") && strcmp(m->elem_name[e], "f1") &&
+        strcmp(m->elem_name[e], "ps"))
+      continue;
+    int rot = strcmp(m->elem_name[e], "f1") != 0;
     for (int k = m->elem_outadr[e]; k < m->elem_outadr[e] + m->elem_outnum[e]; k++)
       CHECK(strcmp(m->out_unit[k], rot ? "N*m" : "N") == 0, "%s output %s is in %s",
             m->elem_name[e], m->out_name[k], m->out_unit[k]);
