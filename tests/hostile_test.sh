@@ -49,7 +49,7 @@ expect "wall clock covers C calls" 1 "lua_rep_clock.lua:3: time limit exceeded (
 expect "C-side copies count as memory" 1 "lua_c_memory.lua:9: the model exceeded its memory limit (32 MiB) with what it asks the engine to allocate; raise it with HERTZ_LUA_MEMORY_MB" HERTZ_LUA_MEMORY_MB=32 -- check lua_c_memory.lua
 expect "elements limit" 1 "dofN.lua:3: body: the model has more than 100 elements (the limit; raise it with HERTZ_MAX_ELEMENTS)" HERTZ_MAX_ELEMENTS=100 -- check dofN.lua
 expect "channels limit" 1 "channel: the model has more than 2 channels (the limit; raise it with HERTZ_MAX_CHANNELS)" HERTZ_MAX_CHANNELS=2 -- run "$M" $O
-expect "comma in a channel name" 1 "out.csv: channel name 'x,y' cannot be a CSV column (no ',', quotes or line breaks)" -- run channel_comma.lua $O
+expect "comma in a channel name" 1 "channel_comma.lua:5: channel name 'x,y': character 2 (',') is not allowed" -- run channel_comma.lua $O
 expect "model memory: element tables" 1 "gear_tables_many.lua:8: element 'mesh2' (gear_mesh): its tables (37.09 MiB) would exceed the model's memory budget of 200 MiB, of which 166.9 MiB is taken (raise it with HERTZ_MAX_MODEL_MB)" HERTZ_MAX_MODEL_MB=200 -- check gear_tables_many.lua
 expect "model memory: the Jacobian pattern" 1 "the Jacobian pattern (" HERTZ_MAX_MODEL_MB=1 -- check dofN.lua --set n=30000
 expect "gear table of coprime teeth" 1 "parameter 'table_points': the stiffness table would have 8.17e+10 entries (9972939 teeth x 4096 points x 2 pairs; at most 2e7)" -- check gear_coprime_spall.lua

@@ -124,6 +124,19 @@ int hz_spec_check_range(const hze_param* p, double v, hz_error* err);
 int hz_spec_check_required(const hz_spec* s, hz_error* err);
 void hz_value_free(hz_value* v);
 
+/* Names a model gives (docs/lua.md "Names"): HZ_NAME_IDENT for elements and the DOFs of a body
+ * ([A-Za-z0-9_-]), HZ_NAME_FULL for models, channels and parameters (also '.' and ':'); the first
+ * character a letter, a digit or '_'; at most HZ_NAME_MAX bytes; `len` counts embedded NULs.
+ * 0, or non-zero with "<what> '<the name, escaped>': <why>" in err. */
+#define HZ_NAME_MAX 128
+enum { HZ_NAME_IDENT, HZ_NAME_FULL };
+int hz_spec_check_name(const char* what, const char* s, size_t len, int set, hz_error* err);
+/* Channel names the data files already use ("t", the time column): 1 if `s` is one. */
+int hz_spec_reserved_channel(const char* s);
+/* `s` (n bytes) as a quoted-safe text for a message: printable ASCII as is, the rest as \xHH,
+ * at most 48 characters shown.  out must hold 256 bytes. */
+const char* hz_spec_escape(const char* s, size_t n, char* out, size_t size);
+
 /* ---- element build context (engine/core/compile.c) ------------------------------------------- */
 
 struct hze_build {

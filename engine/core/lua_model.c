@@ -21,6 +21,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <lauxlib.h>
 #include <lua.h>
@@ -45,13 +46,18 @@ typedef struct loader {
   const hz_override* sets;
   int nset;
   int* used;       /* (nset) */
-  char root[4096]; /* the model tree: require() resolves <root>/lib/<name>.lua */
+  char** lib; /* the folders require() searches, absolute, in order (lib_folders) */
+  int nlib;
   size_t mem, mem_limit;
   size_t cmem;        /* bytes the spec (C side) holds, counted against mem_limit too */
   long instructions, instruction_limit;
   double t_start, seconds; /* wall-clock budget */
   long max_list, max_elements, max_channels;
   int auto_id;
+  /* a limit, once reached, ends the model: pcall and xpcall raise it again (they would otherwise
+   * catch it and let the model go on without bound).  1: trip_msg, 2: memory */
+  int tripped;
+  char trip_msg[640];
 } loader;
 
 static const char* LOADER_KEY = "hertz.loader";
@@ -59,16 +65,34 @@ static const char* HANDLE_MT = "hertz.element";
 
 /* luaL_error with C's printf formats (luaL_error knows no %g): prefixed by the caller's file:line */
 static int lfail(lua_State* L, const char* fmt, ...) __attribute__((format(printf, 2, 3)));
-static int lfail(lua_State* L, const char* fmt, ...) {
+static loader* get_loader(lua_State* L);
+
+static int vlfail(lua_State* L, int limit, const char* fmt, va_list ap) {
   char buf[1024];
-  va_list ap;
-  va_start(ap, fmt);
   vsnprintf(buf, sizeof buf, fmt, ap);
-  va_end(ap);
   luaL_where(L, 1);
   lua_pushstring(L, buf);
   lua_concat(L, 2);
+  if (limit) {
+    loader* ld = get_loader(L);
+    ld->tripped = 1;
+    snprintf(ld->trip_msg, sizeof ld->trip_msg, "%s", lua_tostring(L, -1));
+  }
   return lua_error(L);
+}
+
+static int lfail(lua_State* L, const char* fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  return vlfail(L, 0, fmt, ap);
+}
+
+/* a resource limit reached: like lfail, and the model cannot catch it (see loader.tripped) */
+static int limit_fail(lua_State* L, const char* fmt, ...) __attribute__((format(printf, 2, 3)));
+static int limit_fail(lua_State* L, const char* fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  return vlfail(L, 1, fmt, ap);
 }
 
 /* "a, b, c" (hzu_name_list_of) as a string on the Lua stack, for an error message: lfail does not
@@ -111,6 +135,9 @@ static void where_error(lua_State* L, const char* fmt, long n, const char* env) 
       break;
     }
   lua_pushfstring(L, fmt, where, line, (lua_Integer)n, env);
+  loader* ld = get_loader(L);
+  ld->tripped = 1;
+  snprintf(ld->trip_msg, sizeof ld->trip_msg, "%s", lua_tostring(L, -1));
   lua_error(L);
 }
 
@@ -120,15 +147,20 @@ static void check_clock(lua_State* L, loader* ld) {
                 (long)ld->seconds, hzu_limit_env(HZU_LIM_LUA_SECONDS));
 }
 
-static void count_hook(lua_State* L, lua_Debug* ar) {
-  (void)ar;
-  loader* ld = get_loader(L);
-  ld->instructions += HZ_LUA_HOOK_EVERY;
+/* n units of work done for the model, counted as VM instructions */
+static void spend(lua_State* L, loader* ld, long n) {
+  ld->instructions += n;
   if (ld->instructions > ld->instruction_limit)
     where_error(L, "%s:%d: instruction limit exceeded (%I million; raise it with %s): an endless "
                    "loop in the model?", ld->instruction_limit / 1000000,
                 hzu_limit_env(HZU_LIM_LUA_MINSTR));
   check_clock(L, ld);
+}
+
+/* (the sandbox has no coroutine library: the hook is set on the one thread the model runs in) */
+static void count_hook(lua_State* L, lua_Debug* ar) {
+  (void)ar;
+  spend(L, get_loader(L), HZ_LUA_HOOK_EVERY);
 }
 
 /* Count `bytes` the C side is about to allocate for the spec against the model's memory limit. */
@@ -140,7 +172,7 @@ static int over_budget(lua_State* L, double bytes) {
 static void charge(lua_State* L, double bytes) {
   loader* ld = get_loader(L);
   if (over_budget(L, bytes))
-    lfail(L, "the model exceeded its memory limit (%zu MiB) with what it asks the engine to "
+    limit_fail(L, "the model exceeded its memory limit (%zu MiB) with what it asks the engine to "
              "allocate; raise it with %s", ld->mem_limit >> 20, hzu_limit_env(HZU_LIM_LUA_MEMORY_MB));
   ld->cmem += (size_t)bytes;
 }
@@ -151,7 +183,7 @@ static lua_Integer list_len(lua_State* L, int idx, const char* what, size_t each
   loader* ld = get_loader(L);
   lua_Integer n = luaL_len(L, idx);
   if (n < 0 || n > ld->max_list || n > INT_MAX / 64)
-    lfail(L, "%s: a list of %lld entries (the limit is %ld; raise it with %s)", what, (long long)n,
+    limit_fail(L, "%s: a list of %lld entries (the limit is %ld; raise it with %s)", what, (long long)n,
           ld->max_list, hzu_limit_env(HZU_LIM_LIST));
   charge(L, (double)n * (double)each);
   return n;
@@ -168,36 +200,94 @@ static char* caller_src(lua_State* L) {
   return s;
 }
 
+/* ---- strings, names and numbers from the model ------------------------------------------- */
+
+/* The string (or number) at idx as a C string; NULL for any other type.  Lua strings are counted
+ * and may hold NUL bytes where a C string ends: "bearings\0../x" would be read as "bearings".
+ * Every string the loader keeps or compares as a C string comes through here (or check_name)
+ * and is refused if it has one. */
+static const char* cstring(lua_State* L, int idx, const char* what) {
+  int t = lua_type(L, idx);
+  if (t != LUA_TSTRING && t != LUA_TNUMBER) return NULL;
+  size_t n;
+  const char* s = lua_tolstring(L, idx, &n);
+  if (strlen(s) != n) {
+    char shown[256];
+    lfail(L, "%s '%s': the string has a NUL byte (at byte %zu)", what,
+          hz_spec_escape(s, n, shown, sizeof shown), strlen(s) + 1);
+  }
+  return s;
+}
+
+/* an optional text (unit, doc): nil gives def */
+static const char* opt_text(lua_State* L, int idx, const char* what, const char* def) {
+  if (lua_isnoneornil(L, idx)) return def;
+  const char* s = cstring(L, idx, what);
+  if (!s) lfail(L, "%s must be a string, got %s", what, luaL_typename(L, idx));
+  return s;
+}
+
+/* A name (docs/lua.md "Names"): a string of the allowed characters, HZ_NAME_MAX bytes at most. */
+static const char* check_name(lua_State* L, int idx, const char* what, int set) {
+  if (lua_type(L, idx) != LUA_TSTRING)
+    lfail(L, "%s must be a string, got %s", what, luaL_typename(L, idx));
+  size_t n;
+  const char* s = lua_tolstring(L, idx, &n);
+  hz_error err = {0};
+  if (hz_spec_check_name(what, s, n, set, &err)) lfail(L, "%s", err.msg);
+  return s;
+}
+
+/* A number the model gives: a finite one (NaN and infinities never reach the spec). */
+static double checked_number(lua_State* L, int idx, const char* what) {
+  if (lua_type(L, idx) != LUA_TNUMBER)
+    lfail(L, "%s must be a number, got %s", what, luaL_typename(L, idx));
+  double v = lua_tonumber(L, idx);
+  if (!isfinite(v)) lfail(L, "%s must be a finite number, got %s", what, isnan(v) ? "nan" : v > 0 ? "inf" : "-inf");
+  return v;
+}
+
 /* ---- unit helpers ---------------------------------------------------------------------- */
 
-static int u_rpm(lua_State* L) { lua_pushnumber(L, luaL_checknumber(L, 1) * 2.0 * M_PI / 60.0); return 1; }
-static int u_mm(lua_State* L) { lua_pushnumber(L, luaL_checknumber(L, 1) * 1e-3); return 1; }
-static int u_um(lua_State* L) { lua_pushnumber(L, luaL_checknumber(L, 1) * 1e-6); return 1; }
-static int u_deg(lua_State* L) { lua_pushnumber(L, luaL_checknumber(L, 1) * M_PI / 180.0); return 1; }
-static int u_to_rpm(lua_State* L) { lua_pushnumber(L, luaL_checknumber(L, 1) * 60.0 / (2.0 * M_PI)); return 1; }
+static double unit_arg(lua_State* L, const char* fn) {
+  double v = luaL_checknumber(L, 1);
+  if (!isfinite(v))
+    lfail(L, "%s: the argument must be a finite number, got %s", fn, isnan(v) ? "nan" : v > 0 ? "inf" : "-inf");
+  return v;
+}
+
+static int u_rpm(lua_State* L) { lua_pushnumber(L, unit_arg(L, "rpm") * 2.0 * M_PI / 60.0); return 1; }
+static int u_mm(lua_State* L) { lua_pushnumber(L, unit_arg(L, "mm") * 1e-3); return 1; }
+static int u_um(lua_State* L) { lua_pushnumber(L, unit_arg(L, "um") * 1e-6); return 1; }
+static int u_deg(lua_State* L) { lua_pushnumber(L, unit_arg(L, "deg") * M_PI / 180.0); return 1; }
+static int u_to_rpm(lua_State* L) { lua_pushnumber(L, unit_arg(L, "to_rpm") * 60.0 / (2.0 * M_PI)); return 1; }
 
 /* ---- model, simulation ----------------------------------------------------------------- */
 
 static int l_model(lua_State* L) {
   loader* ld = get_loader(L);
-  const char* name;
   if (lua_istable(L, 1)) {
     lua_getfield(L, 1, "name");
-    name = luaL_checkstring(L, -1);
-  } else {
-    name = luaL_checkstring(L, 1);
+    lua_replace(L, 1);
   }
+  const char* name = check_name(L, 1, "model name", HZ_NAME_FULL);
   free(ld->spec->name);
   ld->spec->name = hzu_strdup(name);
   return 0;
 }
 
-static double opt_field_number(lua_State* L, int t, const char* k, double def) {
+/* t[k], a finite number, or def if absent; `bound` also lets through +-inf (a min or max) */
+static double opt_field_number(lua_State* L, int t, const char* ctor, const char* k, double def,
+                               int bound) {
   lua_getfield(L, t, k);
   double v = def;
   if (!lua_isnil(L, -1)) {
-    if (lua_type(L, -1) != LUA_TNUMBER) lfail(L, "'%s' must be a number", k);
-    v = lua_tonumber(L, -1);
+    char what[96];
+    snprintf(what, sizeof what, "%s: '%s'", ctor, k);
+    if (bound && lua_type(L, -1) == LUA_TNUMBER && isinf(lua_tonumber(L, -1)))
+      v = lua_tonumber(L, -1);
+    else
+      v = checked_number(L, -1, what);
   }
   lua_pop(L, 1);
   return v;
@@ -208,7 +298,7 @@ static void check_keys(lua_State* L, int t, const char* what, const char* const*
   while (lua_next(L, t)) {
     lua_pop(L, 1);
     if (lua_type(L, -1) != LUA_TSTRING) lfail(L, "%s: keys must be names", what);
-    const char* k = lua_tostring(L, -1);
+    const char* k = cstring(L, -1, what);
     int ok = 0;
     for (int i = 0; keys[i]; i++) ok |= strcmp(keys[i], k) == 0;
     if (!ok) {
@@ -224,12 +314,12 @@ static int l_simulation(lua_State* L) {
   luaL_checktype(L, 1, LUA_TTABLE);
   check_keys(L, 1, "simulation", keys);
   hz_spec* s = get_loader(L)->spec;
-  s->t_end = opt_field_number(L, 1, "t_end", s->t_end);
-  s->settle = opt_field_number(L, 1, "settle", s->settle);
-  s->fs = opt_field_number(L, 1, "fs", s->fs);
+  s->t_end = opt_field_number(L, 1, "simulation", "t_end", s->t_end, 0);
+  s->settle = opt_field_number(L, 1, "simulation", "settle", s->settle, 0);
+  s->fs = opt_field_number(L, 1, "simulation", "fs", s->fs, 0);
   lua_getfield(L, 1, "start"); /* where runs begin: "initial" (initial{} values) or "static" */
   if (!lua_isnil(L, -1)) {
-    const char* st = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "";
+    const char* st = lua_type(L, -1) == LUA_TSTRING ? cstring(L, -1, "simulation: start") : "";
     if (strcmp(st, "static") && strcmp(st, "initial"))
       lfail(L, "simulation: start must be \"initial\" or \"static\"");
     s->start = strcmp(st, "static") == 0 ? HZ_START_STATIC : HZ_START_INITIAL;
@@ -259,8 +349,8 @@ static int l_param(lua_State* L) {
   luaL_checktype(L, 1, LUA_TTABLE);
   check_keys(L, 1, "param", keys);
   lua_getfield(L, 1, "name");
-  const char* name = lua_tostring(L, -1);
-  if (!name || !*name) lfail(L, "param: 'name' (a string) is required");
+  if (lua_isnil(L, -1)) lfail(L, "param: 'name' (a string) is required");
+  const char* name = check_name(L, -1, "param name", HZ_NAME_FULL);
   for (int i = 0; i < s->nparam; i++)
     if (strcmp(s->param[i].name, name) == 0) lfail(L, "param '%s' is declared twice", name);
   lua_getfield(L, 1, "default");
@@ -270,23 +360,36 @@ static int l_param(lua_State* L) {
   lua_getfield(L, 1, "unit");
   lua_getfield(L, 1, "doc");
   lua_getfield(L, 1, "choices");
-  const char* unit = luaL_optstring(L, -3, "");
-  const char* doc = luaL_optstring(L, -2, "");
+  const char* unit = opt_text(L, -3, "param: unit", "");
+  const char* doc = opt_text(L, -2, "param: doc", "");
   char choices[512] = "";
   if (lua_istable(L, -1)) {
     lua_Integer n = list_len(L, -1, "param: choices", 0);
     for (lua_Integer i = 1; i <= n; i++) {
       lua_geti(L, -1, i);
-      const char* c = lua_tostring(L, -1);
+      const char* c = cstring(L, -1, "param: choice");
       if (!c) lfail(L, "param '%s': choices must be strings", name);
-      if (i > 1) strncat(choices, "|", sizeof choices - strlen(choices) - 1);
-      strncat(choices, c, sizeof choices - strlen(choices) - 1);
+      /* the choices are kept as "a|b|c": a '|' or an empty choice would change the list */
+      if (!*c || strchr(c, '|'))
+        lfail(L, "param '%s': choice %lld is empty or has a '|'", name, (long long)i);
+      if (strlen(choices) + strlen(c) + 2 > sizeof choices)
+        lfail(L, "param '%s': the choices take more than %zu characters", name, sizeof choices - 1);
+      if (i > 1) strcat(choices, "|");
+      strcat(choices, c);
       lua_pop(L, 1);
     }
   } else if (!lua_isnil(L, -1)) {
     lfail(L, "param '%s': 'choices' must be a list of strings", name);
   }
-  double mn = opt_field_number(L, 1, "min", -HUGE_VAL), mx = opt_field_number(L, 1, "max", HUGE_VAL);
+  char what[160];
+  snprintf(what, sizeof what, "param '%s'", name);
+  double mn = opt_field_number(L, 1, what, "min", -HUGE_VAL, 1);
+  double mx = opt_field_number(L, 1, what, "max", HUGE_VAL, 1);
+  if (dt == LUA_TNUMBER) {
+    lua_getfield(L, 1, "default");
+    checked_number(L, -1, what);
+    lua_pop(L, 1);
+  }
 
   size_t deflen = 0;
   lua_getfield(L, 1, "default");
@@ -335,7 +438,7 @@ static int l_param(lua_State* L) {
     p.value = hzu_strdup(v ? "true" : "false");
     lua_pushboolean(L, v);
   } else {
-    const char* v = lua_tostring(L, -1);
+    const char* v = cstring(L, -1, what);
     p.type = HZ_PARAM_STRING;
     const char* def = v;
     if (given) v = given;
@@ -359,7 +462,8 @@ static int l_param(lua_State* L) {
 
 /* h.name is the element's name; any other key k gives the DOF name "<name>.k" */
 static int handle_index(lua_State* L) {
-  const char* k = luaL_checkstring(L, 2);
+  const char* k = cstring(L, 2, "a handle's key");
+  if (!k) luaL_checkstring(L, 2);
   lua_getfield(L, 1, "__name");
   if (strcmp(k, "name") == 0) return 1;
   lua_pushfstring(L, "%s.%s", lua_tostring(L, -1), k);
@@ -373,7 +477,7 @@ static int handle_tostring(lua_State* L) {
 
 /* A DOF/body/element reference: a string, or a handle.  NULL if neither. */
 static const char* ref_string(lua_State* L, int idx) {
-  if (lua_type(L, idx) == LUA_TSTRING) return lua_tostring(L, idx);
+  if (lua_type(L, idx) == LUA_TSTRING) return cstring(L, idx, "a DOF or element name");
   if (lua_istable(L, idx) && lua_getmetatable(L, idx)) {
     luaL_getmetatable(L, HANDLE_MT);
     int is = lua_rawequal(L, -1, -2);
@@ -399,15 +503,6 @@ static void push_handle(lua_State* L, const char* name, const char* type) {
 
 /* ---- element constructors ------------------------------------------------------------------ */
 
-static int valid_name(const char* s) {
-  if (!*s) return 0;
-  for (; *s; s++)
-    if (!(*s == '_' || *s == '-' || (*s >= '0' && *s <= '9') || (*s >= 'a' && *s <= 'z') ||
-          (*s >= 'A' && *s <= 'Z')))
-      return 0;
-  return 1;
-}
-
 static void set_value(lua_State* L, hz_spec_elem* e, int k, const char* ename) {
   const hze_param* p = &e->type->params[k];
   hz_value* v = &e->val[k];
@@ -432,10 +527,11 @@ static void set_value(lua_State* L, hz_spec_elem* e, int k, const char* ename) {
       break;
     case HZE_ENUM: {
       if (t != LUA_TSTRING) BAD("a string");
-      int i = hzu_choice_index(p->choices, lua_tostring(L, -1));
+      const char* c = cstring(L, -1, what);
+      int i = hzu_choice_index(p->choices, c);
       if (i < 0)
         lfail(L, "element '%s' (%s): parameter '%s' must be one of %s, got '%s'", ename,
-                   e->type->name, p->name, p->choices, lua_tostring(L, -1));
+                   e->type->name, p->name, p->choices, c);
       v->num = i;
       break;
     }
@@ -494,7 +590,7 @@ static void set_value(lua_State* L, hz_spec_elem* e, int k, const char* ename) {
         lua_pushnil(L);
         while (lua_next(L, rec)) {
           lua_pop(L, 1);
-          const char* key = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "?";
+          const char* key = lua_type(L, -1) == LUA_TSTRING ? cstring(L, -1, what) : "?";
           int found = 0;
           for (int f = 0; f < nf; f++) found |= strcmp(p->fields[f].name, key) == 0;
           if (!found) {
@@ -513,7 +609,7 @@ static void set_value(lua_State* L, hz_spec_elem* e, int k, const char* ename) {
               lfail(L, "element '%s' (%s): parameter '%s'[%d]: field '%s' is required (%s)", ename,
                     e->type->name, p->name, i + 1, fp->name, fp->doc ? fp->doc : "");
           } else if (fp->kind == HZE_ENUM) {
-            x = ft == LUA_TSTRING ? hzu_choice_index(fp->choices, lua_tostring(L, -1)) : -1;
+            x = ft == LUA_TSTRING ? hzu_choice_index(fp->choices, cstring(L, -1, what)) : -1;
             if (x < 0)
               lfail(L, "element '%s' (%s): parameter '%s'[%d]: field '%s' must be one of %s",
                     ename, e->type->name, p->name, i + 1, fp->name, fp->choices);
@@ -556,10 +652,9 @@ static void set_value(lua_State* L, hz_spec_elem* e, int k, const char* ename) {
       if (!v->strs) lfail(L, "out of memory");
       for (int i = 0; i < n; i++) {
         lua_geti(L, -1, i + 1);
-        const char* s = lua_tostring(L, -1);
-        if (lua_type(L, -1) != LUA_TSTRING || !valid_name(s))
-          lfail(L, "element '%s' (%s): parameter '%s'[%d] must be a name", ename,
-                     e->type->name, p->name, i + 1);
+        char item[300];
+        snprintf(item, sizeof item, "%s[%d]", what, i + 1);
+        const char* s = check_name(L, -1, item, HZ_NAME_IDENT);
         charge(L, (double)strlen(s) + 1);
         v->strs[i] = hzu_strdup(s);
         lua_pop(L, 1);
@@ -583,11 +678,13 @@ static int l_element(lua_State* L) {
   if (lua_isnil(L, -1)) {
     snprintf(autoname, sizeof autoname, "%s_%d", type->name, ++ld->auto_id);
     name = autoname;
-  } else if (lua_type(L, -1) != LUA_TSTRING || !valid_name(name)) {
-    lfail(L, "%s: 'name' must be letters, digits, '_' or '-'", type->name);
+  } else {
+    char what[96];
+    snprintf(what, sizeof what, "%s: element name", type->name);
+    name = check_name(L, -1, what, HZ_NAME_IDENT);
   }
   if (ld->spec->nelem >= ld->max_elements)
-    lfail(L, "%s: the model has more than %ld elements (the limit; raise it with %s)", type->name,
+    limit_fail(L, "%s: the model has more than %ld elements (the limit; raise it with %s)", type->name,
           ld->max_elements, hzu_limit_env(HZU_LIM_ELEMENTS));
   charge(L, 2.0 * sizeof(hz_spec_elem) + (double)type->nparam * sizeof(hz_value) + strlen(name) + 64);
   char* src = caller_src(L);
@@ -597,7 +694,7 @@ static int l_element(lua_State* L) {
   lua_pushnil(L);
   while (lua_next(L, 1)) { /* stack: tbl name key value */
     if (lua_type(L, -2) != LUA_TSTRING) lfail(L, "%s: keys must be names", type->name);
-    const char* k = lua_tostring(L, -2);
+    const char* k = cstring(L, -2, type->name);
     if (strcmp(k, "name") == 0) {
       lua_pop(L, 1);
       continue;
@@ -642,7 +739,8 @@ static int l_element(lua_State* L) {
 
 /* element("spring", {...}): the generic form, for types whose name clashes with a local */
 static int l_element_generic(lua_State* L) {
-  const char* tn = luaL_checkstring(L, 1);
+  const char* tn = cstring(L, 1, "element type");
+  if (!tn) tn = luaL_checkstring(L, 1);
   const hze_type* type = hz_find_type(tn);
   if (!type) lfail(L, "unknown element type '%s'", tn);
   lua_pushlightuserdata(L, (void*)type);
@@ -654,7 +752,8 @@ static int l_element_generic(lua_State* L) {
 
 /* plugin "libfoo.so": load element types from the plugin path and define their constructors */
 static int l_plugin(lua_State* L) {
-  const char* name = luaL_checkstring(L, 1);
+  const char* name = cstring(L, 1, "plugin");
+  if (!name) name = luaL_checkstring(L, 1);
   hz_error err = {0};
   if (hz_load_plugin(name, &err)) return lfail(L, "%s", err.msg);
   for (int i = 0; i < hz_type_count(); i++) {
@@ -668,18 +767,29 @@ static int l_plugin(lua_State* L) {
 
 /* ---- channel{} and initial{} ------------------------------------------------------------ */
 
+/* A channel is a column beside the time column "t" of every data file (CSV header, NPY columns,
+ * HDF5 datasets, a sidecar's columns, `hertz analyze --channel`, Python's run dict): a channel
+ * named like it would be read as the time. */
+static void channel_name_free(lua_State* L, const char* name) {
+  if (hz_spec_reserved_channel(name))
+    lfail(L, "channel name '%s' is reserved for the time column of the data files: name the "
+             "channel differently", name);
+}
+
 static int l_channel(lua_State* L) {
   static const char* keys[] = {"name", "dof", "quantity", "element", "output", NULL};
   loader* ld = get_loader(L);
   hz_spec* s = ld->spec;
   if (s->nchan >= ld->max_channels)
-    lfail(L, "channel: the model has more than %ld channels (the limit; raise it with %s)",
+    limit_fail(L, "channel: the model has more than %ld channels (the limit; raise it with %s)",
           ld->max_channels, hzu_limit_env(HZU_LIM_CHANNELS));
   hz_spec_chan c;
   memset(&c, 0, sizeof c);
   if (lua_type(L, 1) == LUA_TSTRING) { /* channel("m1.x"): its displacement */
-    c.name = hzu_strdup(lua_tostring(L, 1));
-    c.target = hzu_strdup(lua_tostring(L, 1));
+    const char* dof = check_name(L, 1, "channel name", HZ_NAME_FULL);
+    channel_name_free(L, dof);
+    c.name = hzu_strdup(dof);
+    c.target = hzu_strdup(dof);
     c.kind = HZ_CHAN_DISP;
   } else {
     luaL_checktype(L, 1, LUA_TTABLE);
@@ -689,9 +799,25 @@ static int l_channel(lua_State* L) {
     const char* dof = ref_string(L, -2);
     const char* el = ref_string(L, -1);
     lua_getfield(L, 1, "name");
-    const char* name = lua_tostring(L, -1);
+    const char* name = lua_isnil(L, -1) ? NULL : check_name(L, -1, "channel name", HZ_NAME_FULL);
     lua_getfield(L, 1, "quantity");
-    const char* quantity = lua_tostring(L, -1);
+    const char* quantity = cstring(L, -1, "channel: quantity");
+    lua_getfield(L, 1, "output"); /* the strings stay on the stack while they are used */
+    const char* o = cstring(L, -1, "channel: output");
+    /* the name, or the default one made of the DOF, or the element and output names */
+    int named = 1;
+    if (name)
+      lua_pushstring(L, name);
+    else if (quantity && strcmp(quantity, "energy") == 0 && !dof && !el)
+      lua_pushstring(L, "energy");
+    else if (dof)
+      lua_pushstring(L, dof);
+    else if (el && o)
+      lua_pushfstring(L, "%s.%s", el, o);
+    else
+      lua_pushnil(L), named = 0;
+    if (named && !name) check_name(L, -1, "channel name", HZ_NAME_FULL);
+    if (named) channel_name_free(L, lua_tostring(L, -1));
     lua_pop(L, 1);
     if (quantity && strcmp(quantity, "energy") == 0 && !dof && !el) {
       c.kind = HZ_CHAN_ENERGY;
@@ -701,7 +827,7 @@ static int l_channel(lua_State* L) {
       lfail(L, "channel: give exactly one of 'dof' and 'element' (or quantity = \"energy\")");
     } else if (dof) {
       lua_getfield(L, 1, "quantity");
-      const char* q = luaL_optstring(L, -1, "displacement");
+      const char* q = opt_text(L, -1, "channel: quantity", "displacement");
       int k = hzu_choice_index("displacement|velocity|acceleration", q);
       if (k < 0) k = hzu_choice_index("disp|vel|acc", q);
       if (k < 0)
@@ -710,8 +836,6 @@ static int l_channel(lua_State* L) {
       c.target = hzu_strdup(dof);
       c.name = hzu_strdup(name ? name : dof);
     } else {
-      lua_getfield(L, 1, "output");
-      const char* o = lua_tostring(L, -1);
       if (!o) lfail(L, "channel: an element channel needs 'output'");
       c.kind = HZ_CHAN_ELEMENT;
       c.target = hzu_strdup(el);
@@ -747,8 +871,8 @@ static int l_initial(lua_State* L) {
   lua_getfield(L, 1, "vel");
   in.has_q = !lua_isnil(L, -2);
   in.has_v = !lua_isnil(L, -1);
-  in.q = opt_field_number(L, 1, "disp", 0.0);
-  in.v = opt_field_number(L, 1, "vel", 0.0);
+  in.q = opt_field_number(L, 1, "initial", "disp", 0.0, 0);
+  in.v = opt_field_number(L, 1, "initial", "vel", 0.0, 0);
   in.dof = hzu_strdup(dof);
   charge(L, 2.0 * sizeof in + strlen(dof) + 64);
   in.src = caller_src(L);
@@ -765,28 +889,72 @@ static int is_dir(const char* p) {
   return stat(p, &st) == 0 && S_ISDIR(st.st_mode);
 }
 
+/* A file the loader reads (the model, a module): a regular file (not a FIFO or a device that never
+ * ends) of at most the memory limit, since parsing it runs no VM instruction. */
+static int check_source(const char* path, size_t limit, char* why, size_t n) {
+  struct stat st;
+  if (stat(path, &st)) return snprintf(why, n, "cannot open: %s", strerror(errno)), -1;
+  if (!S_ISREG(st.st_mode)) return snprintf(why, n, "not a regular file"), -1;
+  if ((double)st.st_size > (double)limit)
+    return snprintf(why, n, "%.0f MiB, above the model's memory limit (%zu MiB; raise it with %s)",
+                    (double)st.st_size / 1048576.0, limit >> 20, hzu_limit_env(HZU_LIM_LUA_MEMORY_MB)),
+           -1;
+  return 0;
+}
+
+/* require "a.b": <folder>/a/b.lua in the first of the loader's library folders that has it (the
+ * model tree's lib/, HERTZ_LUA_PATH, the installed library: lib_folders below).  The file must
+ * resolve inside that folder (no symbolic link out of it). */
 static int l_require(lua_State* L) {
   loader* ld = get_loader(L);
-  const char* name = luaL_checkstring(L, 1);
-  for (const char* c = name; *c; c++)
-    if (!(*c == '_' || *c == '.' || (*c >= '0' && *c <= '9') || (*c >= 'a' && *c <= 'z') ||
-          (*c >= 'A' && *c <= 'Z')) ||
-        (c[0] == '.' && (c[1] == '.' || c[1] == 0)) || name[0] == '.')
-      lfail(L, "require: '%s' is not a module name (letters, digits, '_', '.')", name);
+  size_t len;
+  const char* name = luaL_checklstring(L, 1, &len);
+  int ok = len > 0 && len <= HZ_NAME_MAX && name[0] != '.' && name[len - 1] != '.';
+  for (size_t i = 0; ok && i < len; i++) {
+    char c = name[i];
+    ok = c == '_' || (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+         (c == '.' && name[i + 1] != '.');
+  }
+  if (!ok) {
+    char shown[256];
+    lfail(L, "require: '%s' is not a module name (letters, digits, '_', and '.' between them; at "
+             "most %d bytes)", hz_spec_escape(name, len, shown, sizeof shown), HZ_NAME_MAX);
+  }
   lua_getfield(L, LUA_REGISTRYINDEX, "hertz.loaded");
   lua_getfield(L, -1, name);
   if (!lua_isnil(L, -1)) return 1;
   lua_pop(L, 1);
-  char rel[512];
+  char rel[HZ_NAME_MAX + 8];
   snprintf(rel, sizeof rel, "%s", name);
   for (char* c = rel; *c; c++)
     if (*c == '.') *c = '/';
-  char path[4700];
-  snprintf(path, sizeof path, "%s/lib/%s.lua", ld->root, rel);
-  FILE* f = fopen(path, "r");
-  if (!f)
-    lfail(L, "require: no module '%s' in the model library (%s/lib/)", name, ld->root);
-  fclose(f);
+  char path[4400], why[200];
+  int found = -1;
+  for (int i = 0; i < ld->nlib && found < 0; i++) {
+    snprintf(path, sizeof path, "%s/%s.lua", ld->lib[i], rel);
+    if (access(path, F_OK) == 0) found = i;
+  }
+  if (found < 0) {
+    luaL_Buffer b; /* the message in Lua memory: lfail does not return */
+    luaL_buffinit(L, &b);
+    for (int i = 0; i < ld->nlib; i++) {
+      if (i) luaL_addstring(&b, ", ");
+      luaL_addstring(&b, ld->lib[i]);
+    }
+    if (!ld->nlib) luaL_addstring(&b, "no folder");
+    luaL_pushresult(&b);
+    const char* env = getenv("HERTZ_LUA_PATH");
+    lfail(L, "require: no module '%s': %s.lua is not in %s (HERTZ_LUA_PATH %s); put it in a lib/ "
+             "folder beside or above the model file, or add its folder to HERTZ_LUA_PATH "
+             "(folders separated by ':')", name, rel, lua_tostring(L, -1),
+          env && *env ? "is set" : "is not set");
+  }
+  char* real = realpath(path, NULL);
+  size_t dl = strlen(ld->lib[found]);
+  int inside = real && strncmp(real, ld->lib[found], dl) == 0 && real[dl] == '/';
+  free(real);
+  if (!inside) lfail(L, "require: %s resolves outside the library folder %s", path, ld->lib[found]);
+  if (check_source(path, ld->mem_limit, why, sizeof why)) lfail(L, "require: %s: %s", path, why);
   if (luaL_loadfilex(L, path, "t") != LUA_OK) lua_error(L);
   /* modules share the model's sandboxed globals */
   lua_pushstring(L, name);
@@ -800,14 +968,33 @@ static int l_require(lua_State* L) {
   return 1;
 }
 
+/* load(text [, chunkname [, mode [, env]]]): text only (a reader function or a binary chunk is
+ * refused); the chunk name shows in every message as file:line, so it is a plain line of text */
 static int l_load_text(lua_State* L) {
   size_t n;
   const char* s = luaL_checklstring(L, 1, &n);
-  const char* chunk = luaL_optstring(L, 2, "=(load)");
+  const char* chunk = "=(load)";
+  if (!lua_isnoneornil(L, 2)) {
+    chunk = cstring(L, 2, "load: chunk name");
+    if (!chunk) luaL_checkstring(L, 2);
+    for (const char* c = chunk; *c; c++)
+      if ((unsigned char)*c < 0x20 || *c == 0x7f) lfail(L, "load: the chunk name has a control character");
+  }
+  const char* mode = lua_isnoneornil(L, 3) ? "t" : cstring(L, 3, "load: mode");
+  if (!mode || !strchr(mode, 't')) {
+    lua_pushnil(L);
+    lua_pushstring(L, "load: binary chunks are not available in the sandbox (mode must include 't')");
+    return 2;
+  }
+  int env = !lua_isnone(L, 4);
   if (luaL_loadbufferx(L, s, n, chunk, "t") != LUA_OK) {
     lua_pushnil(L);
     lua_insert(L, -2);
     return 2;
+  }
+  if (env) { /* the environment is the chunk's first upvalue, as in Lua's load */
+    lua_pushvalue(L, 4);
+    if (!lua_setupvalue(L, -2, 1)) lua_pop(L, 1);
   }
   return 1;
 }
@@ -868,7 +1055,7 @@ static int bounded_rep(lua_State* L) {
   lua_Integer n = luaL_checkinteger(L, 2);
   luaL_optlstring(L, 3, "", &lsep);
   if (n > 0 && (double)n * ((double)l + (double)lsep + 1.0) > (double)ld->mem_limit)
-    lfail(L, "string.rep: %lld copies of %zu bytes exceed the model's memory limit (%zu MiB; raise "
+    limit_fail(L, "string.rep: %lld copies of %zu bytes exceed the model's memory limit (%zu MiB; raise "
              "it with %s)", (long long)n, l + lsep, ld->mem_limit >> 20,
           hzu_limit_env(HZU_LIM_LUA_MEMORY_MB));
   return forward(L);
@@ -919,7 +1106,7 @@ static int bounded_match(lua_State* L) {
   double cost = plain ? (double)len * (double)(pl + 1) : pattern_cost(p, pl, len, kind != 2);
   if (cost > HZ_LUA_PATTERN_STEPS) {
     static const char* names[] = {"find", "match", "gmatch", "gsub"};
-    lfail(L, "string.%s: the pattern '%.40s' on a string of %zu bytes could take ~%.3g matching "
+    limit_fail(L, "string.%s: the pattern '%.40s' on a string of %zu bytes could take ~%.3g matching "
              "steps (the sandbox allows %.0e per call): use fewer quantifiers, a shorter string or "
              "a plain find", names[kind], p, len, cost, HZ_LUA_PATTERN_STEPS);
   }
@@ -946,7 +1133,7 @@ static int bounded_table(lua_State* L) {
     n = (double)luaL_len(L, 1);
   }
   if (n > (double)ld->max_list)
-    lfail(L, "table.%s: %.0f entries exceed the limit of %ld (raise it with %s)", name, n,
+    limit_fail(L, "table.%s: %.0f entries exceed the limit of %ld (raise it with %s)", name, n,
           ld->max_list, hzu_limit_env(HZU_LIM_LIST));
   return forward(L);
 }
@@ -967,6 +1154,143 @@ static void bound_library(lua_State* L) {
   for (int i = 0; i < 4; i++) wrap(L, "string", pat[i], bounded_match, i, NULL);
   static const char* tab[] = {"insert", "remove", "move", "concat", "unpack", "sort"};
   for (int i = 0; i < 6; i++) wrap(L, "table", tab[i], bounded_table, 0, tab[i]);
+}
+
+/* ---- protected calls and metatables ---------------------------------------------------------- */
+
+/* After a protected call failed with `status`: a limit reached is raised again (loader.tripped) */
+static void rethrow_limit(lua_State* L, int status) {
+  loader* ld = get_loader(L);
+  if (status == LUA_ERRMEM && !ld->tripped) ld->tripped = 2;
+  if (ld->tripped == 1) {
+    lua_pushstring(L, ld->trip_msg);
+    lua_error(L);
+  }
+  if (ld->tripped == 2) {
+    lua_pushliteral(L, "not enough memory");
+    lua_error(L);
+  }
+}
+
+/* pcall and xpcall as in Lua's base library, with rethrow_limit */
+static int finish_pcall(lua_State* L, int status, lua_KContext extra) {
+  if (status != LUA_OK && status != LUA_YIELD) {
+    rethrow_limit(L, status);
+    lua_pushboolean(L, 0);
+    lua_pushvalue(L, -2);
+    return 2;
+  }
+  return lua_gettop(L) - (int)extra;
+}
+
+static int l_pcall(lua_State* L) {
+  luaL_checkany(L, 1);
+  lua_pushboolean(L, 1);
+  lua_insert(L, 1);
+  int status = lua_pcallk(L, lua_gettop(L) - 2, LUA_MULTRET, 0, 0, finish_pcall);
+  return finish_pcall(L, status, 0);
+}
+
+static int l_xpcall(lua_State* L) {
+  int n = lua_gettop(L);
+  luaL_checktype(L, 2, LUA_TFUNCTION);
+  lua_pushboolean(L, 1);
+  lua_pushvalue(L, 1);
+  lua_rotate(L, 3, 2);
+  int status = lua_pcallk(L, n - 2, LUA_MULTRET, 2, 2, finish_pcall);
+  return finish_pcall(L, status, 2);
+}
+
+static const char* SNAPSHOTS = "hertz.metatables";
+
+/* setmetatable(t, mt) gives t a copy of mt's "__" fields, which the model cannot reach
+ * (getmetatable(t) returns mt itself): checked once, here, it cannot change afterwards.  Refused:
+ * - __gc: Lua runs finalizers with hooks off (at a collection and at lua_close), so no limit
+ *   would hold inside one; a __gc = false set first and a function later counts too;
+ * - __mode: the collector's work on weak tables runs no VM instruction either;
+ * - a __call that is not a function: Lua follows a chain of callable tables in C, without end
+ *   for a table whose __call is itself. */
+static int l_setmetatable(lua_State* L) {
+  loader* ld = get_loader(L);
+  check_clock(L, ld);
+  int t = lua_type(L, 2);
+  luaL_checktype(L, 1, LUA_TTABLE);
+  luaL_argexpected(L, t == LUA_TNIL || t == LUA_TTABLE, 2, "nil or table");
+  lua_settop(L, 2);
+  if (lua_getmetatable(L, 1)) { /* 3: the current one */
+    lua_getfield(L, LUA_REGISTRYINDEX, SNAPSHOTS);
+    lua_pushvalue(L, 3);
+    int ours = lua_rawget(L, -2) != LUA_TNIL;
+    lua_pushliteral(L, "__metatable");
+    if (lua_rawget(L, 3) != LUA_TNIL && !ours) return luaL_error(L, "cannot change a protected metatable");
+    lua_settop(L, 2);
+  }
+  if (t == LUA_TNIL) {
+    lua_setmetatable(L, 1);
+    return 1;
+  }
+  static const char* refused[] = {"__gc", "__mode"};
+  for (int i = 0; i < 2; i++) {
+    lua_pushstring(L, refused[i]);
+    if (lua_rawget(L, 2) != LUA_TNIL)
+      lfail(L, "setmetatable: '%s' is not available in the sandbox (%s run outside its limits)",
+            refused[i], i ? "weak tables are cleared by the collector, whose work would" :
+                            "finalizers would");
+    lua_pop(L, 1);
+  }
+  lua_pushliteral(L, "__call");
+  int ct = lua_rawget(L, 2);
+  if (ct != LUA_TNIL && ct != LUA_TFUNCTION)
+    lfail(L, "setmetatable: '__call' must be a function, got %s", lua_typename(L, ct));
+  lua_pop(L, 1);
+  lua_newtable(L); /* 3: the copy */
+  long fields = 0;
+  lua_pushnil(L);
+  while (lua_next(L, 2)) {
+    fields++;
+    size_t kl = 0;
+    const char* k = lua_type(L, -2) == LUA_TSTRING ? lua_tolstring(L, -2, &kl) : NULL;
+    if (k && kl >= 2 && k[0] == '_' && k[1] == '_') {
+      lua_pushvalue(L, -2);
+      lua_insert(L, -2);
+      lua_rawset(L, 3);
+    } else {
+      lua_pop(L, 1);
+    }
+  }
+  spend(L, ld, fields);
+  lua_pushliteral(L, "__metatable");
+  if (lua_rawget(L, 3) == LUA_TNIL) { /* getmetatable(t) gives mt; t may get another one later */
+    lua_pushliteral(L, "__metatable");
+    lua_pushvalue(L, 2);
+    lua_rawset(L, 3);
+    lua_getfield(L, LUA_REGISTRYINDEX, SNAPSHOTS);
+    lua_pushvalue(L, 3);
+    lua_pushboolean(L, 1);
+    lua_rawset(L, -3);
+  }
+  lua_settop(L, 3);
+  lua_setmetatable(L, 1);
+  lua_settop(L, 1);
+  return 1;
+}
+
+/* The metatables the sandbox sets itself (strings', the globals', the handles') cannot be
+ * reached: getmetatable gives `shown` instead (a string's: a table whose __index is `string`). */
+static void protect_metatable(lua_State* L, int obj) {
+  if (!lua_getmetatable(L, obj)) return;
+  lua_pushliteral(L, "__metatable");
+  lua_pushliteral(L, "__index");
+  if (lua_rawget(L, -3) == LUA_TTABLE) {
+    lua_newtable(L);
+    lua_insert(L, -2);
+    lua_setfield(L, -2, "__index");
+  } else {
+    lua_pop(L, 1);
+    lua_pushboolean(L, 0);
+  }
+  lua_rawset(L, -3);
+  lua_pop(L, 1);
 }
 
 static void open_sandbox(lua_State* L) {
@@ -990,6 +1314,17 @@ static void open_sandbox(lua_State* L) {
   bound_library(L);
   lua_pushcfunction(L, l_load_text);
   lua_setglobal(L, "load");
+  static const luaL_Reg guarded[] = {
+      {"pcall", l_pcall}, {"xpcall", l_xpcall}, {"setmetatable", l_setmetatable}, {NULL, NULL}};
+  for (const luaL_Reg* r = guarded; r->func; r++) {
+    lua_pushcfunction(L, r->func);
+    lua_setglobal(L, r->name);
+  }
+  lua_newtable(L);
+  lua_setfield(L, LUA_REGISTRYINDEX, SNAPSHOTS);
+  lua_pushliteral(L, "");
+  protect_metatable(L, -1);
+  lua_pop(L, 1);
   lua_pushcfunction(L, l_print);
   lua_setglobal(L, "print");
   lua_pushcfunction(L, l_require);
@@ -1002,6 +1337,8 @@ static void open_sandbox(lua_State* L) {
   lua_setfield(L, -2, "__index");
   lua_pushcfunction(L, handle_tostring);
   lua_setfield(L, -2, "__tostring");
+  lua_pushliteral(L, "hertz.element");
+  lua_setfield(L, -2, "__metatable");
   lua_pop(L, 1);
 
   static const luaL_Reg dsl[] = {{"model", l_model},     {"param", l_param},
@@ -1025,6 +1362,8 @@ static void open_sandbox(lua_State* L) {
   lua_newtable(L);
   lua_pushcfunction(L, strict_index);
   lua_setfield(L, -2, "__index");
+  lua_pushboolean(L, 0);
+  lua_setfield(L, -2, "__metatable");
   lua_setmetatable(L, -2);
   lua_pop(L, 1);
 }
@@ -1035,33 +1374,94 @@ static int msgh(lua_State* L) {
   return 1;
 }
 
-static void find_root(loader* ld, const char* path) {
-  char dir[3900];
-  snprintf(dir, sizeof dir, "%s", path);
+#ifndef HZ_LUA_LIB_DIR
+#define HZ_LUA_LIB_DIR "/usr/local/share/hertz/models/lib"
+#endif
+#define HZ_LUA_MAX_LIBS 32
+
+static void add_lib(loader* ld, const char* dir, int must_exist) {
+  if (ld->nlib >= HZ_LUA_MAX_LIBS || !*dir) return;
+  char* real = realpath(dir, NULL);
+  if (!real && must_exist) return;
+  if (real && !is_dir(real)) {
+    free(real);
+    return;
+  }
+  if (!real) real = hzu_strdup(dir);
+  for (int i = 0; real && i < ld->nlib; i++)
+    if (strcmp(ld->lib[i], real) == 0) {
+      free(real);
+      return;
+    }
+  if (real) ld->lib[ld->nlib++] = real;
+}
+
+/* The folders require() searches, in order (docs/lua.md "Modules"):
+ * 1. the model tree's library: lib/ of the nearest folder at or up to four above the model file's
+ *    that has one, or its models/lib/ (a checkout of hertz lends its library to tests/ and
+ *    examples/); never the filesystem root's /lib;
+ * 2. each folder of HERTZ_LUA_PATH (separated by ':');
+ * 3. the library installed with hertz: <prefix>/share/hertz/models/lib beside the program (or
+ *    <program>/../models/lib, a build folder in a checkout) and the configured prefix's. */
+static void lib_folders(loader* ld, const char* path) {
+  char dir[4096], probe[4200];
+  char* real = realpath(path, NULL);
+  snprintf(dir, sizeof dir, "%s", real ? real : path);
+  free(real);
   char* slash = strrchr(dir, '/');
   if (slash) *slash = 0;
   else snprintf(dir, sizeof dir, ".");
-  char probe[4200];
-  char cur[4000];
-  snprintf(cur, sizeof cur, "%s", dir);
-  /* the nearest ancestor with a lib/ folder is the model tree; one with models/lib/ (the
-   * project's checkout, e.g. for tests/models) lends its models/ tree */
-  for (int up = 0; up < 4; up++) {
-    snprintf(probe, sizeof probe, "%s/lib", cur);
-    if (is_dir(probe)) {
-      snprintf(ld->root, sizeof ld->root, "%s", cur);
-      return;
-    }
-    snprintf(probe, sizeof probe, "%s/models/lib", cur);
-    if (is_dir(probe)) {
-      snprintf(ld->root, sizeof ld->root, "%s/models", cur);
-      return;
-    }
-    size_t n = strlen(cur);
-    if (n + 3 >= sizeof cur) break;
-    strcat(cur, "/..");
+  for (int up = 0; up < 5 && *dir; up++) {
+    snprintf(probe, sizeof probe, "%s/lib", dir);
+    if (is_dir(probe)) break;
+    snprintf(probe, sizeof probe, "%s/models/lib", dir);
+    if (is_dir(probe)) break;
+    *probe = 0;
+    slash = strrchr(dir, '/');
+    if (!slash || slash == dir) break; /* not the filesystem root */
+    *slash = 0;
   }
-  snprintf(ld->root, sizeof ld->root, "%s", dir);
+  if (*probe) add_lib(ld, probe, 1);
+  const char* env = getenv("HERTZ_LUA_PATH");
+  for (const char* p = env ? env : ""; *p;) {
+    size_t n = strcspn(p, ":");
+    if (n && n < sizeof dir) {
+      memcpy(dir, p, n);
+      dir[n] = 0;
+      add_lib(ld, dir, 0);
+    }
+    p += n + (p[n] == ':');
+  }
+  ssize_t len = readlink("/proc/self/exe", dir, sizeof dir - 1);
+  if (len > 0) {
+    dir[len] = 0;
+    slash = strrchr(dir, '/');
+    if (slash) *slash = 0;
+    snprintf(probe, sizeof probe, "%s/../share/hertz/models/lib", dir);
+    add_lib(ld, probe, 1);
+    snprintf(probe, sizeof probe, "%s/../models/lib", dir);
+    add_lib(ld, probe, 1);
+  }
+  add_lib(ld, HZ_LUA_LIB_DIR, 1);
+}
+
+static void free_libs(loader* ld) {
+  for (int i = 0; i < ld->nlib; i++) free(ld->lib[i]);
+  free(ld->lib);
+}
+
+/* A default model name from the file's stem: the characters names allow, '_' for the others */
+static void stem_name(const char* path, char* out, size_t size) {
+  const char* base = strrchr(path, '/');
+  snprintf(out, size, "%s", base ? base + 1 : path);
+  char* dot = strrchr(out, '.');
+  if (dot && dot != out) *dot = 0;
+  out[size < HZ_NAME_MAX + 1 ? size - 1 : HZ_NAME_MAX] = 0;
+  for (char* c = out; *c; c++)
+    if (!((*c >= 'a' && *c <= 'z') || (*c >= 'A' && *c <= 'Z') || (*c >= '0' && *c <= '9') ||
+          *c == '_' || (c > out && strchr("-.:", *c))))
+      *c = '_';
+  if (!*out) snprintf(out, size, "model");
 }
 
 hz_spec* hz_load_lua(const char* path, const hz_override* sets, int nset, hz_error* err) {
@@ -1077,25 +1477,29 @@ hz_spec* hz_load_lua(const char* path, const hz_override* sets, int nset, hz_err
   ld.sets = sets;
   ld.nset = nset;
   ld.used = calloc((size_t)(nset ? nset : 1), sizeof *ld.used);
-  const char* base = strrchr(path, '/');
-  char stem[256];
-  snprintf(stem, sizeof stem, "%s", base ? base + 1 : path);
-  char* dot = strrchr(stem, '.');
-  if (dot) *dot = 0;
+  ld.lib = calloc(HZ_LUA_MAX_LIBS, sizeof *ld.lib);
+  char stem[HZ_NAME_MAX + 1];
+  stem_name(path, stem, sizeof stem);
   ld.spec = hz_spec_new(stem, path);
-  if (!ld.used || !ld.spec) {
+  if (!ld.used || !ld.spec || !ld.lib) {
     free(ld.used);
+    free(ld.lib);
     hz_spec_free(ld.spec);
     hzu_error(err, HZ_ERR_MEMORY, "out of memory");
     return NULL;
   }
-  find_root(&ld, path);
+  lib_folders(&ld, path);
   FILE* f = fopen(path, "r");
   if (!f) {
     hzu_error(err, HZ_ERR_IO, "%s: cannot open model file: %s", path, strerror(errno));
     goto fail;
   }
   fclose(f);
+  char why[200];
+  if (check_source(path, ld.mem_limit, why, sizeof why)) {
+    hzu_error(err, HZ_ERR_INPUT, "%s: %s", path, why);
+    goto fail;
+  }
   lua_State* L = lua_newstate(bounded_alloc, &ld);
   if (!L) {
     hzu_error(err, HZ_ERR_MEMORY, "cannot create a Lua state");
@@ -1108,6 +1512,7 @@ hz_spec* hz_load_lua(const char* path, const hz_override* sets, int nset, hz_err
   lua_pushcfunction(L, msgh);
   int rc = luaL_loadfilex(L, path, "t");
   if (rc == LUA_OK) rc = lua_pcall(L, 0, 0, 1);
+  if (ld.tripped == 2) rc = LUA_ERRMEM; /* a limit the model caught: its message, not the model's */
   if (rc == LUA_ERRMEM) {
     hzu_error(err, HZ_ERR_INPUT, "%s: the model exceeded its memory limit (%zu MiB); raise it with %s",
               path, ld.mem_limit >> 20, hzu_limit_env(HZU_LIM_LUA_MEMORY_MB));
@@ -1115,7 +1520,7 @@ hz_spec* hz_load_lua(const char* path, const hz_override* sets, int nset, hz_err
     goto fail;
   }
   if (rc != LUA_OK) {
-    const char* msg = lua_tostring(L, -1);
+    const char* msg = ld.tripped == 1 ? ld.trip_msg : lua_tostring(L, -1);
     hzu_error(err, HZ_ERR_INPUT, "%s", msg ? msg : "error in model");
     lua_close(L);
     goto fail;
@@ -1131,9 +1536,11 @@ hz_spec* hz_load_lua(const char* path, const hz_override* sets, int nset, hz_err
       goto fail;
     }
   free(ld.used);
+  free_libs(&ld);
   return ld.spec;
 fail:
   free(ld.used);
+  free_libs(&ld);
   hz_spec_free(ld.spec);
   return NULL;
 }

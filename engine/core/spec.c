@@ -5,6 +5,7 @@
  * names are only strings until hz_compile.
  */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -113,3 +114,53 @@ int hz_spec_set_real(hz_spec_elem* e, int param, double v, hz_error* err) {
   e->val[param].set = 1;
   return 0;
 }
+
+/* ---- names ------------------------------------------------------------------------------------ */
+
+/* Names become CSV columns, HDF5 dataset names, YAML keys, figure titles, file names of a
+ * dataset's cases and command-line arguments (--set NAME=VALUE, --channel NAME): a small set of
+ * characters none of these has to quote, so that no name from a stranger's file can mean
+ * something else downstream. */
+const char* hz_spec_escape(const char* s, size_t n, char* out, size_t size) {
+  size_t o = 0, shown = 0;
+  for (size_t i = 0; i < n && o + 5 < size; i++) {
+    if (shown++ == 48) {
+      snprintf(out + o, size - o, "...");
+      return out;
+    }
+    unsigned char c = (unsigned char)s[i];
+    if (c >= 0x20 && c < 0x7f && c != '\\' && c != '\'') out[o++] = (char)c;
+    else o += (size_t)snprintf(out + o, size - o, "\\x%02X", c);
+  }
+  out[o] = 0;
+  return out;
+}
+
+static int name_char(char c, int set) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+         c == '-' || (set == HZ_NAME_FULL && (c == '.' || c == ':'));
+}
+
+int hz_spec_check_name(const char* what, const char* s, size_t len, int set, hz_error* err) {
+  static const char* allowed[] = {"letters, digits, '_' and '-'",
+                                  "letters, digits, '_', '-', '.' and ':'"};
+  char shown[256];
+  if (!s || len == 0) return hzu_error(err, HZ_ERR_INPUT, "%s '': a name cannot be empty", what);
+  hz_spec_escape(s, len, shown, sizeof shown);
+  if (len > HZ_NAME_MAX)
+    return hzu_error(err, HZ_ERR_INPUT, "%s '%s': %zu bytes, the limit is %d", what, shown, len,
+                     HZ_NAME_MAX);
+  for (size_t i = 0; i < len; i++) {
+    int first = i == 0 && (s[0] == '-' || s[0] == '.' || s[0] == ':');
+    if (!name_char(s[i], set) || first) {
+      char c[16];
+      hz_spec_escape(s + i, 1, c, sizeof c);
+      return hzu_error(err, HZ_ERR_INPUT, "%s '%s': character %zu ('%s') is not allowed%s (names "
+                       "are %s, starting with a letter, a digit or '_')", what, shown, i + 1, c,
+                       first ? " first" : "", allowed[set]);
+    }
+  }
+  return 0;
+}
+
+int hz_spec_reserved_channel(const char* s) { return strcmp(s, "t") == 0; }
