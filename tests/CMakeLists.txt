@@ -42,6 +42,7 @@ target_link_libraries(embed_dataset PRIVATE hertz_core)
 add_test(NAME embed_dataset COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/embed_dataset_test.sh $<TARGET_FILE:embed_dataset>
          $<TARGET_FILE:hertz> ${PROJECT_SOURCE_DIR})
 add_test(NAME hostile COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile_test.sh $<TARGET_FILE:hertz> ${PROJECT_SOURCE_DIR})
+add_test(NAME sandbox COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sandbox_test.sh $<TARGET_FILE:hertz> ${PROJECT_SOURCE_DIR})
 if(HERTZ_FUZZ) # clang's libFuzzer harnesses: make fuzz
   add_subdirectory(fuzz)
 endif()

@@ -386,8 +386,10 @@ static int l_param(lua_State* L) {
   double mn = opt_field_number(L, 1, what, "min", -HUGE_VAL, 1);
   double mx = opt_field_number(L, 1, what, "max", HUGE_VAL, 1);
   if (dt == LUA_TNUMBER) {
+    char dwhat[200];
+    snprintf(dwhat, sizeof dwhat, "%s: 'default'", what);
     lua_getfield(L, 1, "default");
-    checked_number(L, -1, what);
+    checked_number(L, -1, dwhat);
     lua_pop(L, 1);
   }
 
@@ -893,7 +895,7 @@ static int is_dir(const char* p) {
  * ends) of at most the memory limit, since parsing it runs no VM instruction. */
 static int check_source(const char* path, size_t limit, char* why, size_t n) {
   struct stat st;
-  if (stat(path, &st)) return snprintf(why, n, "cannot open: %s", strerror(errno)), -1;
+  if (stat(path, &st)) return snprintf(why, n, "cannot open model file: %s", strerror(errno)), 1;
   if (!S_ISREG(st.st_mode)) return snprintf(why, n, "not a regular file"), -1;
   if ((double)st.st_size > (double)limit)
     return snprintf(why, n, "%.0f MiB, above the model's memory limit (%zu MiB; raise it with %s)",
@@ -1191,9 +1193,23 @@ static int l_pcall(lua_State* L) {
   return finish_pcall(L, status, 0);
 }
 
+/* xpcall's message handler, around the model's (upvalue 1).  A limit is raised from the count
+ * hook, and Lua calls the message handler before it unwinds the hook's frame: with hooks still
+ * off.  The model's handler would run without any limit, so after a limit it is not called. */
+static int guarded_handler(lua_State* L) {
+  if (get_loader(L)->tripped) return 1;
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_call(L, lua_gettop(L) - 1, 1);
+  return 1;
+}
+
 static int l_xpcall(lua_State* L) {
   int n = lua_gettop(L);
   luaL_checktype(L, 2, LUA_TFUNCTION);
+  lua_pushvalue(L, 2);
+  lua_pushcclosure(L, guarded_handler, 1);
+  lua_replace(L, 2);
   lua_pushboolean(L, 1);
   lua_pushvalue(L, 1);
   lua_rotate(L, 3, 2);
@@ -1489,17 +1505,18 @@ hz_spec* hz_load_lua(const char* path, const hz_override* sets, int nset, hz_err
     return NULL;
   }
   lib_folders(&ld, path);
+  char why[200]; /* before opening it: a FIFO would block the open */
+  int src = check_source(path, ld.mem_limit, why, sizeof why);
+  if (src) {
+    hzu_error(err, src > 0 ? HZ_ERR_IO : HZ_ERR_INPUT, "%s: %s", path, why);
+    goto fail;
+  }
   FILE* f = fopen(path, "r");
   if (!f) {
     hzu_error(err, HZ_ERR_IO, "%s: cannot open model file: %s", path, strerror(errno));
     goto fail;
   }
   fclose(f);
-  char why[200];
-  if (check_source(path, ld.mem_limit, why, sizeof why)) {
-    hzu_error(err, HZ_ERR_INPUT, "%s: %s", path, why);
-    goto fail;
-  }
   lua_State* L = lua_newstate(bounded_alloc, &ld);
   if (!L) {
     hzu_error(err, HZ_ERR_MEMORY, "cannot create a Lua state");

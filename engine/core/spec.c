@@ -91,7 +91,9 @@ hz_spec_elem* hz_spec_add_element(hz_spec* s, const hze_type* type, const char* 
 }
 
 int hz_spec_check_range(const hze_param* p, double v, hz_error* err) {
-  if (!isfinite(v)) return hzu_error(err, HZ_ERR_INPUT, "must be a finite number, got %g", v);
+  if (!isfinite(v))
+    return hzu_error(err, HZ_ERR_INPUT, "must be a finite number, got %s",
+                     isnan(v) ? "nan" : v > 0 ? "inf" : "-inf");
   if (p->kind != HZE_REAL && p->kind != HZE_INT) return 0;
   int below = (p->flags & HZE_MIN_EXCLUSIVE) ? !(v > p->min) : !(v >= p->min);
   int above = (p->flags & HZE_MAX_EXCLUSIVE) ? !(v < p->max) : !(v <= p->max);

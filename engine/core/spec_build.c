@@ -14,17 +14,17 @@
 
 #include "internal.h"
 
+/* the names the Lua loader checks (hz_spec_check_name), with the same messages */
 static int name_ok(const char* s) {
-  if (!s || !*s) return 0;
-  for (const char* c = s; *c; c++)
-    if (!((*c >= 'a' && *c <= 'z') || (*c >= 'A' && *c <= 'Z') || (*c >= '0' && *c <= '9') ||
-          *c == '_' || *c == '-' || *c == '.'))
-      return 0;
-  return 1;
+  return s && hz_spec_check_name("", s, strlen(s), HZ_NAME_FULL, NULL) == 0;
+}
+
+static int bad_name(const char* what, const char* s, int set, hz_error* err) {
+  return s ? hz_spec_check_name(what, s, strlen(s), set, err) : hzu_error(err, HZ_ERR_INPUT, "%s: no name", what);
 }
 
 hz_spec* hz_spec_create(const char* name, hz_error* err) {
-  if (name && !name_ok(name)) return hzu_error(err, HZ_ERR_INPUT, "model name '%s': letters, digits, '_', '-' or '.'", name), NULL;
+  if (name && bad_name("model name", name, HZ_NAME_FULL, err)) return NULL;
   hz_spec* s = hz_spec_new(name ? name : "model", "");
   if (!s) hzu_error(err, HZ_ERR_MEMORY, "out of memory");
   return s;
@@ -45,8 +45,9 @@ int hz_spec_element(hz_spec* s, const char* type, const char* name, hz_error* er
   }
   char autoname[96];
   if (!name) snprintf(autoname, sizeof autoname, "%s_%d", t->name, s->nelem + 1), name = autoname;
-  if (!name_ok(name))
-    return hzu_error(err, HZ_ERR_INPUT, "%s: element name '%s': letters, digits, '_' or '-'", t->name, name), -1;
+  char what[96];
+  snprintf(what, sizeof what, "%s: element name", t->name);
+  if (bad_name(what, name, HZ_NAME_IDENT, err)) return -1;
   for (int i = 0; i < s->nelem; i++)
     if (strcmp(s->elem[i].name, name) == 0)
       return hzu_error(err, HZ_ERR_INPUT, "element '%s' (%s): the name is taken", name, t->name), -1;
@@ -168,10 +169,11 @@ int hz_spec_set_strings(hz_spec* s, int elem, const char* param, const char* con
   if (p->kind != HZE_STRINGS) return wrong_kind(e, p, "set with its own kind (not a list of names)", err);
   if (n < 0 || (n && !v) || n > hzu_limit(HZU_LIM_LIST))
     return hzu_error(err, HZ_ERR_INPUT, "element '%s' (%s): parameter '%s': %d names", e->name, e->type->name, p->name, n);
-  for (int i = 0; i < n; i++)
-    if (!name_ok(v[i]))
-      return hzu_error(err, HZ_ERR_INPUT, "element '%s' (%s): parameter '%s'[%d] must be a name", e->name,
-                       e->type->name, p->name, i + 1);
+  for (int i = 0; i < n; i++) {
+    char what[300];
+    snprintf(what, sizeof what, "element '%s' (%s): parameter '%s'[%d]", e->name, e->type->name, p->name, i + 1);
+    if (bad_name(what, v[i], HZ_NAME_IDENT, err)) return HZ_ERR_INPUT;
+  }
   char** a = calloc((size_t)(n ? n : 1), sizeof *a);
   if (!a) return hzu_error(err, HZ_ERR_MEMORY, "out of memory");
   for (int i = 0; i < n; i++)
@@ -185,11 +187,21 @@ int hz_spec_set_strings(hz_spec* s, int elem, const char* param, const char* con
   return 0;
 }
 
+/* a channel's name: a name, and not the time column's */
+static int bad_channel_name(const char* name, hz_error* err) {
+  if (bad_name("channel name", name, HZ_NAME_FULL, err)) return 1;
+  if (hz_spec_reserved_channel(name))
+    return hzu_error(err, HZ_ERR_INPUT, "channel name '%s' is reserved for the time column of the "
+                     "data files: name the channel differently", name), 1;
+  return 0;
+}
+
 int hz_spec_channel(hz_spec* s, const char* name, const char* dof, const char* quantity, hz_error* err) {
   int kind = hzu_choice_index("displacement|velocity|acceleration", quantity ? quantity : "displacement");
   if (!s || !dof || !name_ok(dof) || kind < 0)
     return hzu_error(err, HZ_ERR_INPUT, "channel: a DOF name and quantity displacement, velocity or "
                      "acceleration (got '%s', '%s')", dof ? dof : "(null)", quantity ? quantity : "");
+  if (bad_channel_name(name ? name : dof, err)) return HZ_ERR_INPUT;
   hz_spec_chan c = {hzu_strdup(name ? name : dof), hzu_strdup(dof), NULL, kind, hzu_strdup("C")};
   if (!c.name || !c.target || !c.src || s->nchan >= hzu_limit(HZU_LIM_CHANNELS) ||
       hzu_reserve(&s->chan, &s->capchan, s->nchan + 1, sizeof *s->chan)) {
@@ -207,6 +219,14 @@ int hz_spec_element_channel(hz_spec* s, const char* name, const char* element, c
                             hz_error* err) {
   if (!s || !element || !output || !name_ok(element))
     return hzu_error(err, HZ_ERR_INPUT, "channel: an element channel needs an element and an output");
+  if (name && bad_channel_name(name, err)) return HZ_ERR_INPUT;
+  if (!name) {
+    char* dflt = hzu_printf("%s.%s", element, output);
+    if (!dflt) return hzu_error(err, HZ_ERR_MEMORY, "out of memory");
+    int bad = bad_channel_name(dflt, err);
+    free(dflt);
+    if (bad) return HZ_ERR_INPUT;
+  }
   hz_spec_chan c = {name ? hzu_strdup(name) : hzu_printf("%s.%s", element, output), hzu_strdup(element),
                     hzu_strdup(output), HZ_CHAN_ELEMENT, hzu_strdup("C")};
   if (!c.name || !c.target || !c.output || !c.src ||
