@@ -66,6 +66,8 @@ target_link_libraries(hertz_core PUBLIC ${HERTZ_SUNDIALS_LIBS} ${KLU_LIBRARY} ${
 include(GNUInstallDirs)
 set(HERTZ_PLUGIN_DIR "${CMAKE_INSTALL_FULL_LIBDIR}/hertz/plugins")
 target_compile_definitions(hertz_core PRIVATE HZ_PLUGIN_DIR="${HERTZ_PLUGIN_DIR}")
+# the installed model library, the last folder `require` searches (docs/lua.md)
+target_compile_definitions(hertz_core PRIVATE HZ_LUA_LIB_DIR="${CMAKE_INSTALL_FULL_DATADIR}/hertz/models/lib")
 
 # --- the command-line tool --------------------------------------------------------------------
 file(GLOB HERTZ_CLI_SOURCES CONFIGURE_DEPENDS cli/*.c)

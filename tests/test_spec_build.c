@@ -90,6 +90,42 @@ static void errors(void) {
   hz_spec_free(s);
 }
 
+/* names: the set the Lua loader checks, with the same messages; the time column's name */
+static void names(void) {
+  hz_error err = {0};
+  expect(hz_spec_create("x\"\nsystem 'id'", &err) ? 0 : 1, &err,
+         "model name 'x\"\\x0Asystem \\x27id\\x27': character 2 ('\"') is not allowed", "model name");
+  err = (hz_error){0};
+  hz_spec* s = hz_spec_create("names", &err);
+  CHECK(s != NULL, "hz_spec_create: %s", err.msg);
+  expect(hz_spec_element(s, "body", "a.b", &err) >= 0 ? 0 : 1, &err,
+         "body: element name 'a.b': character 2 ('.') is not allowed (names are letters, digits, '_' and '-'",
+         "element name");
+  err = (hz_error){0};
+  int b = hz_spec_element(s, "body", "b", &err);
+  const char* bad_dof[] = {"-x"};
+  err = (hz_error){0};
+  expect(hz_spec_set_strings(s, b, "dofs", bad_dof, 1, &err), &err,
+         "element 'b' (body): parameter 'dofs'[1] '-x': character 1 ('-') is not allowed first", "DOF name");
+  err = (hz_error){0};
+  expect(hz_spec_channel(s, "t", "b.x", "displacement", &err), &err,
+         "channel name 't' is reserved for the time column of the data files", "channel t");
+  err = (hz_error){0};
+  expect(hz_spec_channel(s, "", "b.x", "displacement", &err), &err, "channel name '': a name cannot be empty",
+         "empty channel");
+  err = (hz_error){0};
+  expect(hz_spec_element_channel(s, "a,b", "b", "force", &err), &err,
+         "channel name 'a,b': character 2 (',') is not allowed", "element channel name");
+  char longname[200];
+  memset(longname, 'a', 129), longname[129] = 0;
+  err = (hz_error){0};
+  expect(hz_spec_channel(s, longname, "b.x", "displacement", &err), &err, "129 bytes, the limit is 128",
+         "long name");
+  err = (hz_error){0};
+  CHECK(hz_spec_channel(s, "b.x:disp", "b.x", "displacement", &err) == 0, "a legitimate name: %s", err.msg);
+  hz_spec_free(s);
+}
+
 /* a bearing's defects as numbers: the fields in the type's order, the race as its choice index */
 static void records(void) {
   hz_error err = {0};
@@ -119,5 +155,6 @@ int main(void) {
   same_as_lua();
   errors();
   records();
+  names();
   return hzt_finish();
 }

@@ -3,9 +3,13 @@
  *
  * Model files are code from strangers.  The state gets only the base, string, table, math and
  * utf8 libraries, without dofile/loadfile/collectgarbage, and `load` restricted to text chunks;
- * no io, os, debug or package.  `require` loads Lua modules from the model tree's lib/ folder
- * only (names of letters, digits and '_' separated by '.').  Memory is bounded by the allocator
- * and running time by an instruction-count hook.  Lua runs here, at build time, and never again.
+ * no io, os, debug, package or coroutine.  `require` loads Lua modules from the library folders
+ * only (lib_folders; names of letters, digits and '_' separated by '.').  Memory is bounded by
+ * the allocator and running time by an instruction-count hook; what Lua runs with hooks off
+ * (finalizers, the collector's weak tables, message handlers after a limit, chains of __call)
+ * the sandbox does not let the model reach (setmetatable, xpcall below), and a limit reached
+ * cannot be caught.  Names, strings and numbers are checked where they enter.  Lua runs here,
+ * at build time, and never again.
  *
  * The DSL: model "name"; param{...}; simulation{...}; channel{...}; initial{...}; one
  * constructor per element type (spring{...}); unit helpers rpm, mm, um, deg.  Every constructor
