@@ -163,6 +163,7 @@ setmetatable(a, nil)
 assert(getmetatable(a) == nil)
 local p = setmetatable({}, {__metatable = "locked"})
 assert(getmetatable(p) == "locked" and not pcall(setmetatable, p, {}))
+assert(load("return x", "c", "t", {x = 5})() == 5)
 $TAIL
 EOF
 if "$HERTZ" check cls.lua >/dev/null 2>"$work/err"; then ok "classes and metatables still work"; else bad "cls.lua: $(cat "$work/err")"; fi
@@ -217,6 +218,7 @@ names=(
   "DOF reference with a NUL|spring{a = \"b.x\\0junk\", k = 1}|a DOF or element name 'b.x\\x00junk': the string has a NUL byte (at byte 4)"
   "enum with a NUL|channel{dof = b.x, quantity = \"velocity\\0x\"}|channel: quantity 'velocity\\x00x': the string has a NUL byte (at byte 9)"
   "simulation start with a NUL|simulation{start = \"static\\0\"}|simulation: start 'static\\x00': the string has a NUL byte (at byte 7)"
+  "handle name with a NUL|b.__name = \"b\\0z\"; spring{a = b.x, k = 1}|an element handle's name 'b\\x00z': the string has a NUL byte (at byte 2)"
   "unknown key with a NUL|simulation{[\"fs\\0x\"] = 5}|simulation 'fs\\x00x': the string has a NUL byte (at byte 3)"
 )
 i=0

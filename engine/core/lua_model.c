@@ -472,7 +472,8 @@ static int handle_index(lua_State* L) {
   if (!k) luaL_checkstring(L, 2);
   lua_getfield(L, 1, "__name");
   if (strcmp(k, "name") == 0) return 1;
-  lua_pushfstring(L, "%s.%s", lua_tostring(L, -1), k);
+  const char* name = cstring(L, -1, "an element handle's name");
+  lua_pushfstring(L, "%s.%s", name ? name : "?", k);
   return 1;
 }
 
@@ -489,8 +490,8 @@ static const char* ref_string(lua_State* L, int idx) {
     int is = lua_rawequal(L, -1, -2);
     lua_pop(L, 2);
     if (is) {
-      lua_getfield(L, idx, "__name");
-      const char* s = lua_tostring(L, -1);
+      lua_getfield(L, idx, "__name"); /* a field of the handle: the model can change it */
+      const char* s = cstring(L, -1, "an element handle's name");
       lua_pop(L, 1);
       return s;
     }
@@ -1038,7 +1039,11 @@ static int strict_index(lua_State* L) {
     luaL_addstring(&b, hz_type_at(i)->name);
   }
   luaL_pushresult(&b);
-  return lfail(L, "'%s' is not defined (element types: %s)", k ? k : "?", lua_tostring(L, -1));
+  char shown[256];
+  size_t kl = 0;
+  if (k) lua_tolstring(L, 2, &kl);
+  return lfail(L, "'%s' is not defined (element types: %s)", k ? hz_spec_escape(k, kl, shown, sizeof shown) : "?",
+               lua_tostring(L, -1));
 }
 
 /* ---- bounded C library functions ------------------------------------------------------------ */
