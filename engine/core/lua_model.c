@@ -71,9 +71,8 @@ static const char* HANDLE_MT = "hertz.element";
 static int lfail(lua_State* L, const char* fmt, ...) __attribute__((format(printf, 2, 3)));
 static loader* get_loader(lua_State* L);
 
-static int vlfail(lua_State* L, int limit, const char* fmt, va_list ap) {
-  char buf[1024];
-  vsnprintf(buf, sizeof buf, fmt, ap);
+/* raises buf prefixed by the caller's file:line; a limit is recorded as reached first */
+static int raise_msg(lua_State* L, int limit, const char* buf) {
   luaL_where(L, 1);
   lua_pushstring(L, buf);
   lua_concat(L, 2);
@@ -86,17 +85,23 @@ static int vlfail(lua_State* L, int limit, const char* fmt, va_list ap) {
 }
 
 static int lfail(lua_State* L, const char* fmt, ...) {
+  char buf[1024];
   va_list ap;
   va_start(ap, fmt);
-  return vlfail(L, 0, fmt, ap);
+  vsnprintf(buf, sizeof buf, fmt, ap);
+  va_end(ap);
+  return raise_msg(L, 0, buf);
 }
 
 /* a resource limit reached: like lfail, and the model cannot catch it (see loader.tripped) */
 static int limit_fail(lua_State* L, const char* fmt, ...) __attribute__((format(printf, 2, 3)));
 static int limit_fail(lua_State* L, const char* fmt, ...) {
+  char buf[1024];
   va_list ap;
   va_start(ap, fmt);
-  return vlfail(L, 1, fmt, ap);
+  vsnprintf(buf, sizeof buf, fmt, ap);
+  va_end(ap);
+  return raise_msg(L, 1, buf);
 }
 
 /* "a, b, c" (hzu_name_list_of) as a string on the Lua stack, for an error message: lfail does not
@@ -286,7 +291,7 @@ static double opt_field_number(lua_State* L, int t, const char* ctor, const char
   lua_getfield(L, t, k);
   double v = def;
   if (!lua_isnil(L, -1)) {
-    char what[96];
+    char what[200];
     snprintf(what, sizeof what, "%s: '%s'", ctor, k);
     if (bound && lua_type(L, -1) == LUA_TNUMBER && isinf(lua_tonumber(L, -1)))
       v = lua_tonumber(L, -1);
@@ -470,7 +475,8 @@ static int l_param(lua_State* L) {
 static int handle_index(lua_State* L) {
   const char* k = cstring(L, 2, "a handle's key");
   if (!k) luaL_checkstring(L, 2);
-  lua_getfield(L, 1, "__name");
+  lua_pushliteral(L, "__name"); /* raw: the model can remove it, and __index is this function */
+  lua_rawget(L, 1);
   if (strcmp(k, "name") == 0) return 1;
   const char* name = cstring(L, -1, "an element handle's name");
   lua_pushfstring(L, "%s.%s", name ? name : "?", k);
@@ -478,7 +484,9 @@ static int handle_index(lua_State* L) {
 }
 
 static int handle_tostring(lua_State* L) {
-  lua_getfield(L, 1, "__name");
+  luaL_checktype(L, 1, LUA_TTABLE);
+  lua_pushliteral(L, "__name");
+  lua_rawget(L, 1);
   return 1;
 }
 
@@ -490,7 +498,9 @@ static const char* ref_string(lua_State* L, int idx) {
     int is = lua_rawequal(L, -1, -2);
     lua_pop(L, 2);
     if (is) {
-      lua_getfield(L, idx, "__name"); /* a field of the handle: the model can change it */
+      /* a raw field of the handle, which keeps the string alive; the model can change it */
+      lua_pushliteral(L, "__name");
+      lua_rawget(L, idx < 0 ? idx - 1 : idx);
       const char* s = cstring(L, -1, "an element handle's name");
       lua_pop(L, 1);
       return s;
