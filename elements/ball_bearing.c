@@ -49,8 +49,9 @@ static const hze_param defect_fields[D_NFIELD] = {
                  "depth H", NULL, 0},
     [HZU_PIT_ANGLE] = {"angle", HZE_REAL, "rad", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
                  "centre: outer race, fixed; inner race, at t = 0 (turns with the shaft); ball, spin phase", NULL, 0},
-    [HZU_PIT_PROFILE] = {"profile", HZE_ENUM, "", 0, 0, 0, 0, "rect|halfsine",
-                   "drop across the pit: step (the seed's) or half-sine", NULL, 0},
+    [HZU_PIT_PROFILE] = {"profile", HZE_ENUM, "", 0, 0, 0, 0, "rect|halfsine|step",
+                   "drop across the pit: the seed's step with C1 edges 0.1 % of the pit wide, "
+                   "half-sine, or the exact step", NULL, 0},
     [D_BALL] = {"ball", HZE_INT, "", 1, 1, 1000, 0, NULL, "which ball (ball defects), 1-based", NULL, 0},
 };
 

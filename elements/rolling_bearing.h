@@ -76,7 +76,7 @@ void hzu_races_jacobian(const hzu_races* r, double cd, const hzu_load* l, hze_ja
 /* ---- localized pits (physics.md 3.4, 10.3) ------------------------------------------------ */
 
 enum { HZU_RACE_OUTER, HZU_RACE_INNER, HZU_RACE_ELEMENT };
-enum { HZU_PROFILE_RECT, HZU_PROFILE_HALFSINE };
+enum { HZU_PROFILE_RECT, HZU_PROFILE_HALFSINE, HZU_PROFILE_STEP };
 
 /* The fields of one defect record, in this order in both bearings' `defects` (the roller's adds
  * `length`); `race` values past "inner" all name the rolling element. */
@@ -138,11 +138,33 @@ static inline int hzu_pit_offsets(const hzu_pit* p, int i, double phi, double dp
   return 2;
 }
 
+/* The `rect` pit's edges (physics.md 3.4): the drop rises from 0 to Delta across a ramp of
+ * +-HZU_PIT_EDGE times the half-width about each edge, by the C1 smoothstep 3u^2 - 2u^3.  A true
+ * step is a jump of the contact force in time that an implicit integrator can only pass by
+ * shrinking its step to picoseconds, and not always within its error-test budget; the ramp
+ * (symmetric about the edge, so the pit's width and the area under its drop are the step's)
+ * lasts 0.1 % of the pass over the pit, far below any output sample interval.  `step` keeps the
+ * true step. */
+#define HZU_PIT_EDGE 0.001
+
 /* The drop of pit p at offset x from its centre (moving at `rate` per shaft radian) into *h and
  * its shaft-angle derivative into *dh.  Returns 0, leaving both alone, when x is off the pit. */
 static inline int hzu_pit_depth(const hzu_pit* p, double x, double rate, double* h, double* dh) {
-  if (fabs(x) > p->half) return 0;
   if (p->profile == HZU_PROFILE_RECT) {
+    double w = HZU_PIT_EDGE * p->half, ax = fabs(x);
+    if (ax >= p->half + w) return 0;
+    if (ax <= p->half - w) {
+      *h = p->drop;
+      *dh = 0.0;
+      return 1;
+    }
+    double u = (p->half + w - ax) / (2.0 * w); /* 0 at the outer end of the ramp, 1 inside */
+    *h = p->drop * u * u * (3.0 - 2.0 * u);
+    *dh = p->drop * 6.0 * u * (1.0 - u) * (x > 0 ? -1.0 : 1.0) / (2.0 * w) * rate;
+    return 1;
+  }
+  if (fabs(x) > p->half) return 0;
+  if (p->profile == HZU_PROFILE_STEP) { /* the seed's true step, for comparison */
     *h = p->drop;
     *dh = 0.0;
   } else { /* half-sine: continuous across the pit's edges */

@@ -264,6 +264,9 @@ typedef struct hz_options {
   void* on_step_user;
   int start;             /* hz_start; hz_options_default takes the model's */
   const double* y0;      /* (nstate) start from this state instead (start ignored), or NULL */
+  int restarts;          /* after a failed step: re-initialisations at one failure before CVODE
+                          * hands over to IDA (hz_options_default: 3; 0: IDA at once; < 0: no
+                          * recovery, the failure is reported) */
 } hz_options;
 
 typedef struct hz_stats {
@@ -272,6 +275,13 @@ typedef struct hz_stats {
   double last_step, wall_s;
   long samples;
   double start_s; /* of wall_s: finding the start (the static operating point), s */
+  /* recovery from failed steps (error-test or convergence failures): the integrator is
+   * re-initialised at its last good time with a smaller first step, at most 3 times at one
+   * failure, and then CVODE hands over to IDA (docs/engine.md, "Recovery") */
+  long recoveries;   /* re-initialisations and hand-overs, 0 in a run that needed none */
+  double recovery_t; /* time of the first, s (0 when none) */
+  int fallback;      /* 1: the run went on with IDA from fallback_t */
+  double fallback_t; /* s */
 } hz_stats;
 
 /* ---- loading and compiling --------------------------------------------------------------- */

@@ -46,7 +46,7 @@ local depth     = param{name = "defect_depth_mm", default = cwru and 0.2794 or 1
                         doc = "defect depth H (cwru_de: 0.011 in)"}
 local angle     = param{name = "defect_angle_deg", default = -90, unit = "deg",
                         doc = "defect centre; -90 is the middle of the load zone (outer race)"}
-local profile   = param{name = "defect_profile", default = "rect", choices = {"rect", "halfsine"},
+local profile   = param{name = "defect_profile", default = "rect", choices = {"rect", "halfsine", "step"},
                         doc = "drop across the pit"}
 local clearance = param{name = "clearance_um", default = 10, unit = "um", min = 0, doc = "diametral clearance"}
 local zeta      = param{name = "contact_zeta", default = 0.05, min = 0, doc = "ball contact damping ratio at 5 um"}

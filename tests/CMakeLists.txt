@@ -54,6 +54,7 @@ hertz_test(test_slip)
 hertz_test(test_measure)
 hertz_test(test_shaft_rate)
 hertz_test(test_accelerometer)
+hertz_test(test_recovery)
 add_test(NAME sim_to_real_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim_to_real_smoke.sh $<TARGET_FILE:hertz> ${PROJECT_SOURCE_DIR})
 add_test(NAME measure_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/measure_cli_test.sh $<TARGET_FILE:hertz> ${PROJECT_SOURCE_DIR})
 # The Python package: built into the build tree (as `make python` does), then its pytest suite.

@@ -230,7 +230,13 @@ typedef struct hz_stepper {
   /* after a failure: the current time, estimated local errors and error weights (nstate) */
   void (*failure)(void* self, double* t, const double** ele, const double** w);
   void (*close)(void* self);
+  /* NULL, or re-initialise at (t, y) with the first step h0 (the counters keep adding up):
+   * the recovery from a failed step; 0, or non-zero if the integrator refused */
+  int (*restart)(void* self, double t, const double* y, double h0);
 } hz_stepper;
+
+/* a += b for the counters of hz_stats (steps, evaluations, setups, solves, failures) */
+void hz_stats_add(hz_stats* a, const hz_stats* b);
 
 /* One line of the integrator table (engine/solve/integrators.c).  `open` sets the integrator up
  * from d->y (initial state, consistent multipliers) and fills *st; on failure it returns a

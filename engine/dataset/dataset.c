@@ -375,9 +375,9 @@ int hz_dataset_run_case(hz_dataset* ds, long k) {
     hzd_csv(&row, value_of(ov, ov ? nov : 0, m, ds->param[i]));
   }
   const hz_stats* st = d ? hz_data_stats(d) : NULL;
-  hzd_printf(&row, ",%ld,%ld,%ld,%ld,%ld,%ld,", rc ? 0 : c.n, st ? st->steps : 0,
+  hzd_printf(&row, ",%ld,%ld,%ld,%ld,%ld,%ld,%ld,", rc ? 0 : c.n, st ? st->steps : 0,
              st ? st->rhs_evals : 0, st ? st->jac_evals : 0, st ? st->err_test_fails : 0,
-             st ? st->nonlin_conv_fails : 0);
+             st ? st->nonlin_conv_fails : 0, st ? st->recoveries : 0);
   hzd_csv(&row, rc ? err.msg : "");
   hzd_printf(&row, "\n%ld,%.6f\n", k, hzu_wall_seconds() - w0);
   if (rec && !row.oom) hz_write_file_atomic(rec, row.s, row.len, NULL);

@@ -86,7 +86,8 @@ void hzd_manifest_header(const hz_dataset* ds, hzd_buf* b) {
     hzd_puts(b, ",");
     hzd_csv(b, ds->param[i]);
   }
-  hzd_puts(b, ",samples,steps,rhs_evals,jac_evals,err_test_fails,nonlin_conv_fails,message\n");
+  hzd_puts(b, ",samples,steps,rhs_evals,jac_evals,err_test_fails,nonlin_conv_fails,recoveries,"
+             "message\n");
 }
 
 /* ---- the folder ----------------------------------------------------------------------------- */

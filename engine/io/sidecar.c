@@ -248,6 +248,14 @@ int hz_write_sidecar(const char* path, const char* data_file, hz_format fmt, con
   kv_num(&y, "last_step", s->last_step);
   kv_num(&y, "wall_s", s->wall_s);
   kv_num(&y, "start_s", s->start_s);
+  /* recovery from failed steps (engine/solve/solve.c): how often, from when, and whether IDA
+   * finished the run */
+  kv_int(&y, "recoveries", s->recoveries);
+  if (s->recoveries) {
+    kv_num(&y, "recovery_t", s->recovery_t);
+    kv_str(&y, "recovery", s->fallback ? "restarts, then ida" : "restarts");
+    if (s->fallback) kv_num(&y, "fallback_t", s->fallback_t);
+  }
   map_end(&y);
 
   str(&y, "elements");

@@ -15,6 +15,9 @@
 #include "hertz_linear.h"
 #include "internal.h"
 
+/* re-initialisations at one failure (hz_options.restarts), and in one run */
+enum { HZ_RESTARTS = 3, HZ_MAX_RECOVERIES = 200 };
+
 void hz_options_default(hz_options* o, const hz_model* m) {
   memset(o, 0, sizeof *o);
   o->solver = HZ_CVODE;
@@ -25,6 +28,7 @@ void hz_options_default(hz_options* o, const hz_model* m) {
   o->fs = (m && m->fs > 0) ? m->fs : 10000.0;
   o->max_steps = 20000;
   o->start = m ? m->start : HZ_START_INITIAL;
+  o->restarts = HZ_RESTARTS;
 }
 
 typedef struct sampler {
@@ -114,6 +118,99 @@ void hz_explain_failure(const hz_model* m, hz_data* d, const char* solver, int f
   }
 }
 
+void hz_stats_add(hz_stats* a, const hz_stats* b) {
+  a->steps += b->steps;
+  a->rhs_evals += b->rhs_evals;
+  a->jac_evals += b->jac_evals;
+  a->lin_setups += b->lin_setups;
+  a->lin_solves += b->lin_solves;
+  a->err_test_fails += b->err_test_fails;
+  a->nonlin_iters += b->nonlin_iters;
+  a->nonlin_conv_fails += b->nonlin_conv_fails;
+}
+
+/* Recovery from a failed step.  An error-test failure (flag -3: the step cannot be made small
+ * enough within the integrator's budget of failures, as at a jump of a force) or a convergence
+ * failure (-4) leaves the integrator at its last good time with a history that no longer fits
+ * the solution.  The run then goes on from there with the history dropped: re-initialised at
+ * order 1 with a first step 10^-3, 10^-6, 10^-9 times the last good step (o->restarts times at
+ * one failure, 3 by default), and when CVODE still cannot pass, IDA takes over from the same
+ * time and state for the rest of the run.  Other failures (too much work, a non-finite force)
+ * are reported as they are.  Everything depends on the run alone, so the same inputs recover the
+ * same way and give bit-identical output; hz_stats records what was done. */
+typedef struct recovery {
+  int tries;           /* restarts at the latest failure */
+  double t_fail;       /* time of the latest failure */
+  const char* label;   /* of the integrator running now */
+  hz_stats done;       /* the counters of the integrator handed over from */
+  char what[192];      /* for the final message */
+} recovery;
+
+static void run_stats(const hz_stepper* st, const recovery* r, hz_data* d, int* bad) {
+  hz_stats s = d->stats;
+  int f = st->stats(st->self, &s);
+  if (bad) *bad = f;
+  hz_stats_add(&s, &r->done);
+  d->stats = s;
+}
+
+/* 0 when the run can go on (st re-initialised, or replaced by IDA), non-zero when not. */
+static int recover(const hz_model* m, hz_data* d, const hz_options* o, hz_stepper* st,
+                   recovery* r, int flag, double t, const double* y, double tout) {
+  if (flag != -3 && flag != -4) return -1; /* CV_ERR_FAILURE, CV_CONV_FAILURE (IDA_ alike) */
+  if (o->restarts < 0) return -1;
+  if (!st->restart || d->fail.set || d->stats.recoveries >= HZ_MAX_RECOVERIES || !isfinite(t))
+    return -1;
+  for (int i = 0; i < m->nstate; i++)
+    if (!isfinite(y[i])) return -1;
+  if (t > r->t_fail) r->tries = 0; /* it got past the previous one */
+  r->t_fail = t;
+  hz_stats now = {0};
+  (void)st->stats(st->self, &now); /* last_step 0 if unread: the interval to tout instead */
+  double h = fabs(now.last_step) > 0 ? fabs(now.last_step) : tout - t;
+  double floor_h = 16.0 * 2.220446049250313e-16 * fmax(fabs(t), 1.0);
+  if (!d->stats.recoveries) d->stats.recovery_t = t;
+  if (r->tries < o->restarts) {
+    r->tries++;
+    double h0 = fmax(h * pow(1e-3, r->tries), floor_h);
+    if (st->restart(st->self, t, y, h0)) return -1;
+    d->stats.recoveries++;
+    snprintf(r->what, sizeof r->what, "%ld recover%s from t = %.9g s (%s restarts)",
+             d->stats.recoveries, d->stats.recoveries == 1 ? "y" : "ies", d->stats.recovery_t,
+             r->label);
+    return 0;
+  }
+  const hz_integrator* ida = hz_integrator_of(HZ_IDA);
+  if (d->stats.fallback || o->solver != HZ_CVODE || !ida) return -1;
+  /* IDA opens on d->y at t = 0, then starts again at (t, y) */
+  hz_stepper next;
+  memset(&next, 0, sizeof next);
+  hz_error e = {0};
+  memcpy(d->y, y, (size_t)m->nstate * sizeof *d->y);
+  if (ida->open(m, d, o, &next, &e)) {
+    memset(&d->fail, 0, sizeof d->fail); /* the failure reported stays CVODE's */
+    return -1;
+  }
+  if (!next.restart || next.restart(next.self, t, d->y, fmax(h * 1e-3, floor_h))) {
+    if (next.close) next.close(next.self);
+    return -1;
+  }
+  hz_stats old = {0};
+  (void)st->stats(st->self, &old);
+  hz_stats_add(&r->done, &old);
+  st->close(st->self);
+  *st = next;
+  r->tries = 0;
+  r->label = ida->label;
+  d->stats.recoveries++;
+  d->stats.fallback = 1;
+  d->stats.fallback_t = t;
+  snprintf(r->what, sizeof r->what,
+           "%ld recoveries from t = %.9g s (CVODE restarts, then IDA from t = %.9g s)",
+           d->stats.recoveries, d->stats.recovery_t, t);
+  return 0;
+}
+
 static void progress(const hz_options* o, double t, double* last_wall) {
   if (!o->on_progress) return;
   double now = hzu_wall_seconds();
@@ -125,7 +222,8 @@ static void progress(const hz_options* o, double t, double* last_wall) {
 /* The output loop: settle in output-interval chunks (so max_steps means the same recorded or
  * not), then one sample per 1/fs through the integrator's interpolation. */
 static int integrate(const hz_model* m, hz_data* d, const hz_options* o, const char* label,
-                     sampler* s, const hz_stepper* st, hz_error* err) {
+                     sampler* s, hz_stepper* st, hz_error* err) {
+  recovery r = {0, -HUGE_VAL, label, {0}, ""};
   long ns = sample_count(o), nsettle = 0;
   if (hzu_to_long(ceil(o->settle * o->fs - 1e-9), 0, 1L << 53, &nsettle)) nsettle = 0;
   double t = 0.0, last_wall = hzu_wall_seconds(); /* first progress call after 0.25 s */
@@ -135,14 +233,24 @@ static int integrate(const hz_model* m, hz_data* d, const hz_options* o, const c
     if (tk < 0) tk = 0;
     if (tk > t) {
       int flag = st->advance(st->self, tk, &t);
-      if (flag < 0) {
+      while (flag < 0) {
         const double *ele = NULL, *w = NULL;
-        st->stats(st->self, &d->stats); /* best effort: the failure is what is reported */
         st->failure(st->self, &t, &ele, &w);
-        hz_explain_failure(m, d, label, flag, t, ele, w, err);
+        if (!recover(m, d, o, st, &r, flag, t, st->state(st->self), tk)) {
+          flag = st->advance(st->self, tk, &t);
+          continue;
+        }
+        st->failure(st->self, &t, &ele, &w); /* the vectors of the integrator that failed last */
+        run_stats(st, &r, d, NULL); /* best effort: the failure is what is reported */
+        hz_explain_failure(m, d, r.label, flag, t, ele, w, err);
+        if (d->stats.recoveries) {
+          size_t n = strlen(err->msg);
+          snprintf(err->msg + n, sizeof err->msg - n, ", after %s", r.what);
+        }
         rc = HZ_ERR_SOLVER;
         break;
       }
+      if (rc) break;
     }
     if (k >= 0 && sampler_take(s, tk, st->state(st->self))) {
       rc = d->fail.set ? (hz_explain_failure(m, d, label, 0, tk, NULL, NULL, err), HZ_ERR_SOLVER)
@@ -152,8 +260,11 @@ static int integrate(const hz_model* m, hz_data* d, const hz_options* o, const c
     progress(o, tk, &last_wall);
   }
   if (o->on_progress) o->on_progress(o->on_progress_user, t, o->settle + o->t_end, 1);
-  if (!rc && st->stats(st->self, &d->stats))
-    rc = hzu_error(err, HZ_ERR_SOLVER, "%s: the integrator's statistics could not be read", label);
+  int bad = 0;
+  if (!rc) run_stats(st, &r, d, &bad);
+  if (bad)
+    rc = hzu_error(err, HZ_ERR_SOLVER, "%s: the integrator's statistics could not be read",
+                   r.label);
   memcpy(d->y, st->state(st->self), (size_t)m->nstate * sizeof(double));
   return rc;
 }

@@ -114,6 +114,8 @@ typedef struct cvode_step {
   SUNMatrix A;
   SUNLinearSolver LS;
   void* mem;
+  double t_stop;
+  hz_stats base; /* the counters before the latest re-initialisation (CVodeReInit zeroes them) */
 } cvode_step;
 
 static int advance(void* self, double tout, double* t) {
@@ -124,8 +126,22 @@ static const double* state(void* self) { return N_VGetArrayPointer(((cvode_step*
 static int stats(void* self, hz_stats* st) {
   const cvode_step* c = self;
   int f = collect_stats(c->mem, st);
+  hz_stats_add(st, &c->base);
   if (c->u.jac_evals) st->jac_evals = c->u.jac_evals; /* the linear-system path counts them */
   return f;
+}
+/* A fresh start at (t, y), order 1, first step h0: the history that failed is dropped. */
+static int restart(void* self, double t, const double* y, double h0) {
+  cvode_step* c = self;
+  hz_stats now = {0};
+  if (collect_stats(c->mem, &now)) return -1;
+  hz_stats_add(&c->base, &now);
+  double* Y = N_VGetArrayPointer(c->y);
+  if (Y != y) memcpy(Y, y, (size_t)c->u.m->nstate * sizeof *Y);
+  c->u.nst_seen = 0;
+  c->u.netf_base = c->base.err_test_fails;
+  return CVodeReInit(c->mem, t, c->y) || CVodeSetInitStep(c->mem, h0) ||
+         CVodeSetStopTime(c->mem, c->t_stop);
 }
 static void failure(void* self, double* t, const double** ele, const double** w) {
   cvode_step* c = self;
@@ -199,7 +215,8 @@ static int open_cvode(const hz_model* m, hz_data* d, const hz_options* o, hz_ste
     rc = hzu_error(err, HZ_ERR_SOLVER, "CVODE linear solver set-up failed");
     goto fail;
   }
-  *st = (hz_stepper){c, advance, state, stats, failure, close_step};
+  c->t_stop = o->settle + o->t_end;
+  *st = (hz_stepper){c, advance, state, stats, failure, close_step, restart};
   return 0;
 fail:
   close_step(c);

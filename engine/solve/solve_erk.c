@@ -102,7 +102,7 @@ static int open_erk(const hz_model* m, hz_data* d, const hz_options* o, hz_stepp
     rc = hzu_error(err, HZ_ERR_SOLVER, "ARKODE (ERK) set-up failed");
     goto fail;
   }
-  *st = (hz_stepper){c, advance, state, stats, failure, close_step};
+  *st = (hz_stepper){c, advance, state, stats, failure, close_step, NULL};
   return 0;
 fail:
   close_step(c);

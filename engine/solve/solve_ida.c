@@ -77,6 +77,8 @@ typedef struct ida_step {
   SUNMatrix A;
   SUNLinearSolver LS;
   void* mem;
+  double t_stop;
+  hz_stats base; /* the counters before the latest re-initialisation (IDAReInit zeroes them) */
 } ida_step;
 
 static int advance(void* self, double tout, double* t) {
@@ -84,7 +86,12 @@ static int advance(void* self, double tout, double* t) {
   return IDASolve(c->mem, tout, t, c->y, c->yp, IDA_NORMAL);
 }
 static const double* state(void* self) { return N_VGetArrayPointer(((ida_step*)self)->y); }
-static int stats(void* self, hz_stats* st) { return collect_stats(((ida_step*)self)->mem, st); }
+static int stats(void* self, hz_stats* st) {
+  const ida_step* c = self;
+  int f = collect_stats(c->mem, st);
+  hz_stats_add(st, &c->base);
+  return f;
+}
 static void failure(void* self, double* t, const double** ele, const double** w) {
   ida_step* c = self;
   int f = IDAGetEstLocalErrors(c->mem, c->ele);
@@ -93,6 +100,33 @@ static void failure(void* self, double* t, const double** ele, const double** w)
   *ele = f ? NULL : N_VGetArrayPointer(c->ele);
   *w = f ? NULL : N_VGetArrayPointer(c->w);
 }
+/* y' at (t, y) from the residual at y' = 0: r = -[v | M^-1 (f + G^T lambda) | z'] */
+static int slope_at(ida_step* c, double t) {
+  const hz_model* m = c->u.m;
+  double* YP = N_VGetArrayPointer(c->yp);
+  memset(YP, 0, (size_t)m->nstate * sizeof(double));
+  if (hz_residual(m, c->u.d, t, N_VGetArrayPointer(c->y), YP, N_VGetArrayPointer(c->ele)))
+    return -1;
+  for (int i = 0; i < m->lamadr; i++) YP[i] = -N_VGetArrayPointer(c->ele)[i];
+  return 0;
+}
+
+/* A fresh start at (t, y), order 1, first step h0, with consistent multipliers and y'. */
+static int restart(void* self, double t, const double* y, double h0) {
+  ida_step* c = self;
+  hz_stats now = {0};
+  if (collect_stats(c->mem, &now)) return -1;
+  hz_stats_add(&c->base, &now);
+  double* Y = N_VGetArrayPointer(c->y);
+  if (Y != y) memcpy(Y, y, (size_t)c->u.m->nstate * sizeof *Y);
+  hz_error e = {0};
+  if (hz_consistent_multipliers(c->u.m, c->u.d, t, Y, &e) || slope_at(c, t)) return -1;
+  c->u.nst_seen = 0;
+  c->u.netf_base = c->base.err_test_fails;
+  return IDAReInit(c->mem, t, c->y, c->yp) || IDASetInitStep(c->mem, h0) ||
+         IDASetStopTime(c->mem, c->t_stop);
+}
+
 static void close_step(void* self) {
   ida_step* c = self;
   if (!c) return;
@@ -131,15 +165,11 @@ static int open_ida(const hz_model* m, hz_data* d, const hz_options* o, hz_stepp
   hz_sun_small_vector_ops(c->y); /* y and yp are the templates IDA clones */
   hz_sun_small_vector_ops(c->yp);
   double* Y = N_VGetArrayPointer(c->y);
-  double* YP = N_VGetArrayPointer(c->yp);
   memcpy(Y, d->y, (size_t)n * sizeof(double));
-  /* y' from the residual at y' = 0: r = -[v | M^-1 (f + G^T lambda) | z'] */
-  memset(YP, 0, (size_t)n * sizeof(double));
-  if (hz_residual(m, d, 0.0, Y, YP, N_VGetArrayPointer(c->ele))) {
+  if (slope_at(c, 0.0)) {
     rc = HZ_ERR_SOLVER; /* d->fail names the element and the state */
     goto fail;
   }
-  for (int i = 0; i < nx; i++) YP[i] = -N_VGetArrayPointer(c->ele)[i];
   double* ID = N_VGetArrayPointer(c->id);
   for (int i = 0; i < n; i++) ID[i] = i < nx ? 1.0 : 0.0;
 
@@ -161,7 +191,8 @@ static int open_ida(const hz_model* m, hz_data* d, const hz_options* o, hz_stepp
     rc = hzu_error(err, HZ_ERR_SOLVER, "IDA linear solver set-up failed");
     goto fail;
   }
-  *st = (hz_stepper){c, advance, state, stats, failure, close_step};
+  c->t_stop = o->settle + o->t_end;
+  *st = (hz_stepper){c, advance, state, stats, failure, close_step, restart};
   return 0;
 fail:
   close_step(c);

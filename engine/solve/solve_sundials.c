@@ -18,7 +18,7 @@ int hz_sun_ewt(N_Vector y, N_Vector w, void* user) {
     u->last_step(u->mem, &nst, &t, &h, &q, &netf);
     if (nst > u->nst_seen) { /* it is called again at the same step when a new output begins */
       u->nst_seen = nst;
-      u->o->on_step(u->o->on_step_user, t, h, q, netf);
+      u->o->on_step(u->o->on_step_user, t, h, q, netf + u->netf_base);
     }
   }
   return 0;

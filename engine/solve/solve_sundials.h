@@ -21,6 +21,7 @@ typedef struct hz_sun_user {
   void* mem;
   void (*last_step)(void* mem, long* nst, double* t, double* h, int* order, long* netf);
   long nst_seen;   /* steps already reported */
+  long netf_base;  /* error-test failures before the latest re-initialisation (it zeroes them) */
   long jac_evals;  /* counted by the CVODE linear-system function (CVODE does not) */
   int pattern_set; /* the sparse Newton matrix has its index arrays */
   double gamma;    /* of the latest Newton matrix (the reduced KLU solver factors with it) */
