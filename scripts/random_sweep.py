@@ -79,7 +79,7 @@ def gearbox(r):
         "spall": r.choice(["false", "true"]),
         "spall_width_mm": u(r, 5, 25),
         "spall_depth_mm": u(r, 0.2, 1.0),
-        "spall_length_mm": u(r, 0.5, 3),
+        "spall_length_mm": u(r, 0.5, 2),
         "bearing_type": r.choice(["ball", "roller"]),
         "unbalance_g_mm": u(r, 0, 200),
         "misalignment_um": u(r, 0, 100),
@@ -133,7 +133,7 @@ def gear_pair(r):
         "spall": r.choice(["false", "true"]),
         "spall_width_mm": u(r, 5, 25),
         "spall_depth_mm": u(r, 0.2, 1.0),
-        "spall_length_mm": u(r, 0.5, 3),
+        "spall_length_mm": u(r, 0.5, 2),
         "mesh_zeta": u(r, 0.02, 0.1),
         "backlash_um": r.choice([-1, u(r, 20, 100)]),
     }

@@ -9,7 +9,41 @@
  * -1499 m/s^2; 7 error-test failures do not shrink the step enough, and the run used to stop
  * there.  It now restarts once at that time and finishes; with `rect` it needs no restart.
  */
+#include "rolling_bearing.h"
 #include "test_util.h"
+
+/* The rect pit's drop across its edges: continuous, its derivative the one the Jacobian uses,
+ * and the pit as wide (the same area under the drop) as the step it replaces. */
+static void pit_edges(void) {
+  hzu_pit p = {HZU_PROFILE_RECT, 0, 0, 0.0075777, 4.0e-6, 0.0, 1.0};
+  double w = HZU_PIT_EDGE * p.half, lo = -(p.half + 2 * w), dx = w / 1000, rate = 0.407;
+  double jump = 0, area = 0, worst_d = 0, prev = 0;
+  int n = (int)ceil(2 * -lo / dx);
+  for (int i = 0; i <= n; i++) {
+    double x = lo + i * dx, h = 0, dh = 0, hp = 0, hm = 0, d1, d2;
+    hzu_pit_depth(&p, x, rate, &h, &dh);
+    if (i) jump = fmax(jump, fabs(h - prev));
+    prev = h;
+    area += h * dx;
+    if (hzu_pit_depth(&p, x + 1e-3 * dx, rate, &hp, &d1) &&
+        hzu_pit_depth(&p, x - 1e-3 * dx, rate, &hm, &d2))
+      worst_d = fmax(worst_d, fabs(dh - rate * (hp - hm) / (2e-3 * dx)) / (rate * p.drop / w));
+  }
+  CHECK(jump < 2e-3 * p.drop,
+        "rect: the drop jumps by %g of its depth between neighbours %g rad apart", jump / p.drop,
+        dx);
+  CHECK(worst_d < 1e-5, "rect: d(drop)/d(shaft angle) off its difference quotient by %g", worst_d);
+  CHECK_REL(area, 2 * p.half * p.drop, 1e-6, "rect: area under the drop (m rad)");
+  double h0 = 1, h1 = 0, dh;
+  CHECK(!hzu_pit_depth(&p, p.half + w, rate, &h0, &dh) &&
+            hzu_pit_depth(&p, p.half - w, rate, &h1, &dh) && h1 == p.drop,
+        "rect: the ramp spans +-%g of the half-width about the edge", HZU_PIT_EDGE);
+  p.profile = HZU_PROFILE_STEP; /* the exact step stays a step */
+  double hs = 0;
+  CHECK(hzu_pit_depth(&p, p.half, rate, &hs, &dh) && hs == p.drop &&
+            !hzu_pit_depth(&p, p.half * (1 + 1e-12), rate, &hs, &dh),
+        "step: not the exact step at the edge");
+}
 
 static const hz_override base[] = {
     {"bearing", "6205"},
@@ -54,25 +88,30 @@ static outcome run(const char* profile, int restarts) {
 }
 
 int main(void) {
+  pit_edges();
   outcome step = run("step", 3);
   CHECK(step.rc == 0, "the exact step: the run stopped: %s", step.msg);
   CHECK(step.st.recoveries == 1, "the exact step: %ld recoveries, want 1", step.st.recoveries);
-  CHECK(step.st.fallback == 0, "the exact step: handed over to IDA at t = %g s", step.st.fallback_t);
-  CHECK(fabs(step.st.recovery_t - 0.857288519) < 1e-6, "the exact step: recovery at t = %.9g s, want 0.857288519",
-        step.st.recovery_t);
+  CHECK(step.st.fallback == 0, "the exact step: handed over to IDA at t = %g s",
+        step.st.fallback_t);
+  CHECK(fabs(step.st.recovery_t - 0.857288519) < 1e-6,
+        "the exact step: recovery at t = %.9g s, want 0.857288519", step.st.recovery_t);
   CHECK(step.s.n == 12000, "the exact step: %ld samples, want 12000", step.s.n);
   printf("  --  exact step: %ld recovery at t = %.9f s, %ld samples\n", step.st.recoveries,
          step.st.recovery_t, step.s.n);
 
   /* the same inputs recover the same way: bit-identical output */
   outcome again = run("step", 3);
-  int same = again.rc == 0 && again.s.n == step.s.n && again.st.recoveries == step.st.recoveries &&
-             !memcmp(again.s.v, step.s.v, (size_t)step.s.n * (size_t)step.s.nchan * sizeof(double));
+  int same = again.rc == 0 && again.s.n == step.s.n &&
+             again.st.recoveries == step.st.recoveries &&
+             !memcmp(again.s.v, step.s.v,
+                     (size_t)step.s.n * (size_t)step.s.nchan * sizeof(double));
   CHECK(same, "the exact step, run twice: the outputs differ");
 
   outcome rect = run("rect", 3);
   CHECK(rect.rc == 0, "rect: the run stopped: %s", rect.msg);
-  CHECK(rect.st.recoveries == 0, "rect: %ld recoveries, want 0 (its edges are C1)", rect.st.recoveries);
+  CHECK(rect.st.recoveries == 0, "rect: %ld recoveries, want 0 (its edges are C1)",
+        rect.st.recoveries);
   /* the result: the step and the C1 edges give the same signal but within the edges' 0.2 us, so
    * all samples but the few that fall on an edge agree closely */
   if (rect.rc == 0 && step.rc == 0 && rect.s.n == step.s.n) {
@@ -86,9 +125,10 @@ int main(void) {
       else sd += (a - b) * (a - b);
     }
     double rel = sqrt(sd / ss);
-    CHECK(off <= 3 && rel < 1e-3, "rect vs step: %ld samples off by > 1 m/s^2, the rest %.3g RMS apart",
-          off, rel);
-    printf("  --  rect vs exact step: %ld samples off by > 1 m/s^2, the others %.2g RMS apart\n", off, rel);
+    CHECK(off <= 3 && rel < 1e-3,
+          "rect vs step: %ld samples off by > 1 m/s^2, the rest %.3g RMS apart", off, rel);
+    printf("  --  rect vs exact step: %ld samples off by > 1 m/s^2, the others %.2g RMS apart\n",
+           off, rel);
   }
   /* no restart allowed: IDA takes over from the last good time and finishes the same signal */
   outcome ida = run("step", 0);
