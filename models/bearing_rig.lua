@@ -47,7 +47,7 @@ local depth     = param{name = "defect_depth_mm", default = cwru and 0.2794 or 1
 local angle     = param{name = "defect_angle_deg", default = -90, unit = "deg",
                         doc = "defect centre; -90 is the middle of the load zone (outer race)"}
 local profile   = param{name = "defect_profile", default = "rect", choices = {"rect", "halfsine", "step"},
-                        doc = "drop across the pit"}
+                        doc = "drop across the pit: rect (a step with C1 edges), halfsine, or step (the exact step)"}
 local clearance = param{name = "clearance_um", default = 10, unit = "um", min = 0, doc = "diametral clearance"}
 local zeta      = param{name = "contact_zeta", default = 0.05, min = 0, doc = "ball contact damping ratio at 5 um"}
 local btype     = param{name = "bearing_type", default = "ball", choices = {"ball", "roller"},
