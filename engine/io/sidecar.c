@@ -121,6 +121,16 @@ static void meta_cb(void* user, const char* elem, const char* key, const char* t
   }
 }
 
+/* The element whose outputs hold global output o: the one with elem_outadr <= o < elem_outadr +
+ * elem_outnum.  The elements that create DOFs compile first (compile.c), so the output blocks are
+ * not in element order: the last block that starts at or before o can belong to a body compiled
+ * later with no outputs of its own.  -1 when none owns it. */
+static int output_owner(const hz_model* m, int o) {
+  for (int e = 0; e < m->nelem; e++)
+    if (m->elem_outadr[e] <= o && o < m->elem_outadr[e] + m->elem_outnum[e]) return e;
+  return -1;
+}
+
 static const char* param_value_raw(const hz_model_param* p) { return p->value; }
 
 int hz_write_sidecar(const char* path, const char* data_file, hz_format fmt, const hz_model* m,
@@ -177,10 +187,8 @@ int hz_write_sidecar(const char* path, const char* data_file, hz_format fmt, con
     if (m->chan_kind[k] == HZ_CHAN_ENERGY) {
       kv_str(&y, "source", "model");
     } else if (m->chan_kind[k] == HZ_CHAN_ELEMENT) {
-      int e = 0;
-      while (e + 1 < m->nelem && m->elem_outadr[e + 1] <= m->chan_index[k]) e++;
-      while (e < m->nelem && m->elem_outnum[e] == 0) e++;
-      kv_str(&y, "source", e < m->nelem ? m->elem_name[e] : "?");
+      int e = output_owner(m, m->chan_index[k]);
+      kv_str(&y, "source", e >= 0 ? m->elem_name[e] : "?");
     } else {
       kv_str(&y, "source", m->dof_name[m->chan_index[k]]);
     }
