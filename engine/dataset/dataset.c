@@ -47,9 +47,12 @@ static int declared(const hz_dataset* ds, const char* name) {
 
 void hz_dataset_close(hz_dataset* ds) {
   if (!ds) return;
-  for (int i = 0; i < ds->nparam; i++) free(ds->param[i]);
+  for (int i = 0; i < ds->nparam; i++) free(ds->param[i]), free(ds->column[i]), free(ds->pdefault[i]);
   free(ds->param);
   free(ds->is_label);
+  free(ds->column), free(ds->ptype), free(ds->selector), free(ds->pdefault);
+  for (int i = 0; i < ds->nid; i++) free(ds->id_key[i]), free(ds->id_val[i]);
+  free(ds->id_key), free(ds->id_val);
   free(ds->cases);
   free(ds->dir);
   pthread_mutex_destroy(&ds->lock);
@@ -87,27 +90,52 @@ hz_dataset* hz_dataset_open(const hz_sweep* sw, const hz_dataset_options* o, hz_
   int np = spec->nparam;
   ds->param = calloc((size_t)(np ? np : 1), sizeof *ds->param);
   ds->is_label = calloc((size_t)(np ? np : 1), sizeof *ds->is_label);
-  int oom = !ds->param || !ds->is_label;
+  ds->column = calloc((size_t)(np ? np : 1), sizeof *ds->column);
+  ds->ptype = calloc((size_t)(np ? np : 1), sizeof *ds->ptype);
+  ds->selector = calloc((size_t)(np ? np : 1), sizeof *ds->selector);
+  ds->pdefault = calloc((size_t)(np ? np : 1), sizeof *ds->pdefault);
+  int oom = !ds->param || !ds->is_label || !ds->column || !ds->ptype || !ds->selector || !ds->pdefault;
   for (int i = 0; !oom && i < np; i++) {
-    const char* nm = spec->param[i].name;
-    if (!(ds->param[i] = hzu_strdup(nm))) {
+    const hz_model_param* sp = &spec->param[i];
+    const char* nm = sp->name;
+    ds->param[i] = hzu_strdup(nm);
+    ds->column[i] = hzd_column(nm);
+    ds->pdefault[i] = hzu_strdup(sp->value ? sp->value : "");
+    ds->nparam++;
+    if (!ds->param[i] || !ds->column[i] || !ds->pdefault[i]) {
       oom = 1;
       break;
     }
-    ds->nparam++;
+    ds->ptype[i] = (int)sp->type;
+    ds->selector[i] = sp->type == HZ_PARAM_STRING && sp->choices &&
+                      hzu_choice_index(sp->choices, "none") >= 0;
     if (sw->nlabel) {
       for (int l = 0; l < sw->nlabel; l++) ds->is_label[i] |= strcmp(sw->label[l], nm) == 0;
     } else {
       ds->is_label[i] = strstr(nm, "defect") || strstr(nm, "spall") || strstr(nm, "fault");
     }
   }
-  hz_spec_free(spec);
   if (oom) {
+    hz_spec_free(spec);
     hzu_error(err, HZ_ERR_MEMORY, "out of memory");
     return hz_dataset_close(ds), NULL;
   }
-  /* every name in the sweep is a declared parameter */
+  int idrc = hzd_identity_build(ds, spec, err);
+  hz_spec_free(spec);
+  if (idrc) return hz_dataset_close(ds), NULL;
+  /* every column of the manifest has one name: a parameter stored as param.NAME must not meet
+   * another parameter declared under that very name */
   int bad = 0;
+  for (int i = 0; !bad && i < ds->nparam; i++)
+    for (int j = 0; !bad && j < ds->nparam; j++)
+      if (i != j && strcmp(ds->column[i], ds->param[j]) == 0)
+        bad = hzu_error(err, HZ_ERR_INPUT,
+                        "%s: model: parameter '%s' is stored as '%s' in the dataset ('%s' is a "
+                        "column of the manifest), and the model also declares a parameter '%s': "
+                        "rename one of them",
+                        sw->path, ds->param[i], ds->column[i], ds->param[i], ds->param[j]);
+  if (bad) return hz_dataset_close(ds), NULL;
+  /* every name in the sweep is a declared parameter */
   char* known = NULL;
   for (int i = 0; !bad && i < sw->nset; i++)
     if (!declared(ds, sw->set_name[i])) {
@@ -157,17 +185,23 @@ static const char* value_of(const hz_override* ov, int n, const hz_model* m, con
 }
 
 /* healthy / outer / inner+spall: the active label parameters (fault selectors not "none", true
- * booleans), joined with '+' */
-static void fault_label(const hz_dataset* ds, const hz_model* m, hzd_buf* out) {
-  for (int i = 0; i < m->nparam && i < ds->nparam; i++) {
+ * booleans), joined with '+'.  The label comes from the case's parameters, not from its run: a
+ * case whose solver fails keeps its true label.  The values are the compiled model's when the
+ * case compiled (its canonical text), else the case's overrides over the declared defaults. */
+static void fault_label(const hz_dataset* ds, const hz_model* m, const hz_override* ov, int nov,
+                        hzd_buf* out) {
+  for (int i = 0; i < ds->nparam; i++) {
     if (!ds->is_label[i]) continue;
-    const hz_model_param* p = &m->param[i];
+    const char* v = NULL;
+    for (int j = 0; m && !v && j < m->nparam; j++)
+      if (strcmp(m->param[j].name, ds->param[i]) == 0) v = m->param[j].value;
+    for (int j = nov - 1; !m && !v && j >= 0; j--)
+      if (strcmp(ov[j].name, ds->param[i]) == 0) v = ov[j].value;
+    if (!v) v = ds->pdefault[i];
     const char* add = NULL;
     /* a fault selector: a choice that can be "none" (defect = none|outer|inner|ball) */
-    if (p->type == HZ_PARAM_STRING && p->choices && hzu_choice_index(p->choices, "none") >= 0 &&
-        strcmp(p->value, "none") != 0)
-      add = p->value;
-    if (p->type == HZ_PARAM_BOOL && strcmp(p->value, "true") == 0) add = p->name;
+    if (ds->selector[i] && strcmp(v, "none") != 0) add = v;
+    if (ds->ptype[i] == HZ_PARAM_BOOL && strcmp(v, "true") == 0) add = ds->param[i];
     if (!add) continue;
     if (out->len) hzd_puts(out, "+");
     hzd_puts(out, add);
@@ -292,8 +326,11 @@ static int write_h5(const hz_dataset* ds, const hz_model* m, const int* sel, int
   const char** names = malloc((size_t)(nsel ? nsel : 1) * sizeof *names);
   const char** units = malloc((size_t)(nsel ? nsel : 1) * sizeof *units);
   hz_attr* at = malloc((size_t)(10 + m->nparam) * sizeof *at);
-  int rc;
-  if (!names || !units || !at) {
+  char** key = calloc((size_t)(m->nparam ? m->nparam : 1), sizeof *key);
+  int rc = 0;
+  for (int i = 0; key && i < m->nparam; i++)
+    if (!(key[i] = hzd_column(m->param[i].name))) rc = 1;
+  if (rc || !names || !units || !at || !key) {
     rc = hzu_error(err, HZ_ERR_MEMORY, "out of memory");
   } else {
     for (int ch = 0; ch < nsel; ch++)
@@ -311,12 +348,13 @@ static int write_h5(const hz_dataset* ds, const hz_model* m, const int* sel, int
     if (sw->adc_bits > 0) at[na++] = (hz_attr){"measurement_adc_bits", NULL, sw->adc_bits};
     for (int i = 0; i < m->nparam; i++) {
       const hz_model_param* p = &m->param[i];
-      at[na++] = p->type == HZ_PARAM_NUMBER ? (hz_attr){p->name, NULL, strtod(p->value, NULL)}
-                                            : (hz_attr){p->name, p->value, 0};
+      at[na++] = p->type == HZ_PARAM_NUMBER ? (hz_attr){key[i], NULL, strtod(p->value, NULL)}
+                                            : (hz_attr){key[i], p->value, 0};
     }
     rc = hz_h5_write(path, nsel, names, units, c->n, c->t, c->v, at, na, err);
   }
-  free(names), free(units), free(at);
+  for (int i = 0; key && i < m->nparam; i++) free(key[i]);
+  free(names), free(units), free(at), free(key);
   return rc;
 }
 
@@ -360,9 +398,9 @@ int hz_dataset_run_case(hz_dataset* ds, long k) {
     }
   }
   hzd_buf fault = {0};
+  fault_label(ds, m, ov, ov ? nov : 0, &fault); /* whether or not the case ran */
   if (!rc) {
     rc = measure(sw, m, sel, k, o.fs, &c, &err);
-    fault_label(ds, m, &fault);
     if (!rc && fault.oom) rc = hzu_error(&err, HZ_ERR_MEMORY, "out of memory");
     if (!rc) rc = write_h5(ds, m, sel, nsel, k, fault.s, &o, &c, path, &err);
   }

@@ -18,6 +18,15 @@ struct hz_dataset {
   int nparam;
   char** param;  /* (nparam) */
   int* is_label; /* (nparam) */
+  char** column; /* (nparam) the name in the manifest and the HDF5 attributes (hzd_column) */
+  int* ptype;    /* (nparam) hz_param_type at the defaults */
+  int* selector; /* (nparam) a choice that can be "none": a fault selector */
+  char** pdefault; /* (nparam) the declared default, as text */
+  /* the sweep's identity (identity.c): components and the SHA-256 of them all */
+  char** id_key;
+  char** id_val;
+  int nid;
+  char id_hex[65];
   long* cases;   /* (ncases) the shard's case ids */
   long ncases;
   /* the pool */
@@ -44,8 +53,23 @@ void hzd_csv(hzd_buf* b, const char* s);
 
 /* "DIR/case_000042.rec" and friends, malloc'ed. */
 char* hzd_case_file(const hz_dataset* ds, long k, const char* ext);
+/* The name under which parameter `name` is stored in the manifest and in the HDF5 files' root
+ * attributes (malloc'ed): the name itself, or "param.NAME" when it is one of the dataset's own
+ * columns or attributes (case, file, status, fault, ..., model, fs, ...). */
+char* hzd_column(const char* name);
 /* The manifest's header row. */
 void hzd_manifest_header(const hz_dataset* ds, hzd_buf* b);
 int hzd_cancelled(hz_dataset* ds);
+
+/* The sweep's identity (identity.c), from the sweep and the model's declarations at defaults. */
+struct hz_spec;
+int hzd_identity_build(hz_dataset* ds, const struct hz_spec* spec, hz_error* err);
+/* dataset.yaml's lines for it: identity, then its components under `sweep:`. */
+void hzd_identity_yaml(const hz_dataset* ds, hzd_buf* b);
+/* 0 when the dataset.yaml at path has this identity; an error naming the components that differ;
+ * -1 (err untouched) when it has no identity (made by an earlier hertz). */
+int hzd_identity_check(const hz_dataset* ds, const char* path, hz_error* err);
+/* Whether dir holds any case record (case_*.rec). */
+int hzd_has_records(const char* dir);
 
 #endif

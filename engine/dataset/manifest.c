@@ -80,11 +80,28 @@ char* hzd_case_file(const hz_dataset* ds, long k, const char* ext) {
   return hzu_printf("%s/case_%06ld.%s", ds->dir, k, ext);
 }
 
+/* The dataset's own names: the manifest's columns and the HDF5 files' root attributes.  A model
+ * parameter of one of these names is stored as "param.NAME" (docs/datasets.md 3), so that every
+ * existing column keeps its name and meaning and any parameter name works beside them.  A column
+ * or attribute added to the dataset is added here. */
+static const char* const reserved[] = {
+    "case",          "file",           "status",         "fault",
+    "samples",       "steps",          "rhs_evals",      "jac_evals",
+    "err_test_fails", "nonlin_conv_fails", "message",    "model",
+    "hertz",         "fs",             "t_start",        "rtol",
+    "snr_db",        "measurement_noise_rms", "measurement_adc_bits", NULL};
+
+char* hzd_column(const char* name) {
+  for (int i = 0; reserved[i]; i++)
+    if (strcmp(reserved[i], name) == 0) return hzu_printf("param.%s", name);
+  return hzu_strdup(name);
+}
+
 void hzd_manifest_header(const hz_dataset* ds, hzd_buf* b) {
   hzd_puts(b, "case,file,status,fault");
   for (int i = 0; i < ds->nparam; i++) {
     hzd_puts(b, ",");
-    hzd_csv(b, ds->param[i]);
+    hzd_csv(b, ds->column[i]);
   }
   hzd_puts(b, ",samples,steps,rhs_evals,jac_evals,err_test_fails,nonlin_conv_fails,message\n");
 }
@@ -120,22 +137,66 @@ static void remove_stale_temps(const char* dir) {
   closedir(d);
 }
 
+/* The sweep's text as the folder's sweep.yaml holds it: whether it equals this sweep's. */
+static int same_text(const char* path, const hz_sweep* sw) {
+  FILE* f = fopen(path, "rb");
+  if (!f) return 0;
+  size_t n = sw->text_len, i = 0;
+  int c, same = 1;
+  while (same && (c = fgetc(f)) != EOF) same = i < n && (unsigned char)sw->text[i++] == c;
+  fclose(f);
+  return same && i == n;
+}
+
 int hz_dataset_prepare(hz_dataset* ds, hz_error* err) {
   if (!ds->dir) return hzu_error(err, HZ_ERR_INPUT, "the dataset has no output folder");
   char* sp = hzu_printf("%s/sweep.yaml", ds->dir);
   char* dp = hzu_printf("%s/dataset.yaml", ds->dir);
   char* abs_model = realpath(ds->sw->model, NULL);
-  char* info = hzu_printf(
-      "# written by hertz sweep; --merge reads the model from here\nhertz: %s\nmodel: %s\ncases: "
-      "%ld\n",
-      HZ_VERSION, abs_model ? abs_model : ds->sw->model, ds->sw->ncase);
-  hz_error e2 = {0};
-  int made = sp && dp && info && mkdirs(ds->dir) == 0 &&
-             (exists(sp) || hz_write_file_atomic(sp, ds->sw->text ? ds->sw->text : "",
-                                                 ds->sw->text_len, &e2) == 0) &&
-             (exists(dp) || hz_write_file_atomic(dp, info, strlen(info), &e2) == 0);
-  free(abs_model), free(info), free(sp), free(dp);
-  if (!made) return hzu_error(err, HZ_ERR_IO, "%s: cannot create the dataset folder", ds->dir);
+  hzd_buf info = {0};
+  hzd_printf(&info,
+             "# written by hertz sweep; --merge reads the model from here\nhertz: %s\nmodel: %s\n"
+             "cases: %ld\n",
+             HZ_VERSION, abs_model ? abs_model : ds->sw->model, ds->sw->ncase);
+  hzd_identity_yaml(ds, &info);
+  free(abs_model);
+  if (!sp || !dp || info.oom) {
+    free(sp), free(dp), free(info.s);
+    return hzu_error(err, HZ_ERR_MEMORY, "out of memory");
+  }
+  /* a folder that holds a dataset takes only the same sweep (identity.c): resuming another one
+   * would mix two sweeps' cases under one manifest */
+  int rc = 0, write_info = !exists(dp);
+  if (!write_info) {
+    int same = hzd_identity_check(ds, dp, err);
+    if (same < 0) { /* an earlier hertz's folder: the same sweep file, or nothing */
+      if (same_text(sp, ds->sw))
+        write_info = 1; /* give it the identity */
+      else
+        rc = hzu_error(err, HZ_ERR_INPUT,
+                       "%s holds a dataset without a sweep identity (made by an earlier hertz) "
+                       "whose sweep.yaml differs from this sweep, so this one cannot resume there; "
+                       "write this sweep to another folder",
+                       ds->dir);
+    } else if (same) {
+      rc = err && err->code ? err->code : HZ_ERR_INPUT;
+    }
+  } else if (hzd_has_records(ds->dir)) {
+    rc = hzu_error(err, HZ_ERR_INPUT,
+                   "%s holds case records but no dataset.yaml: they cannot be told to be this "
+                   "sweep's; write this sweep to another folder",
+                   ds->dir);
+  }
+  if (!rc) {
+    hz_error e2 = {0};
+    int made = mkdirs(ds->dir) == 0 &&
+               (exists(sp) || hz_write_file_atomic(sp, ds->sw->text ? ds->sw->text : "",
+                                                   ds->sw->text_len, &e2) == 0) &&
+               (!write_info || hz_write_file_atomic(dp, info.s, info.len, &e2) == 0);
+    if (!made) rc = hzu_error(err, HZ_ERR_IO, "%s: cannot create the dataset folder", ds->dir);
+  }
+  free(info.s), free(sp), free(dp);
+  if (rc) return rc;
   remove_stale_temps(ds->dir);
   return 0;
 }

@@ -69,19 +69,28 @@ int hz_h5_write(const char* path, int nchan, const char* const* names, const cha
   H5Pset_obj_track_times(dcpl, 0);
   hid_t f = H5Fcreate(tmp, H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
   int rc = f < 0;
-  if (!rc) rc = dataset(f, dcpl, "t", "s", n, t, 1);
+  /* what failed, for the message: a name written twice is the usual cause */
+  const char* what = "the file";
+  const char* name = "";
+  if (!rc) rc = dataset(f, dcpl, "t", "s", n, t, 1), what = "dataset ", name = "t";
   for (int c = 0; c < nchan && !rc; c++)
-    rc = dataset(f, dcpl, names[c], units ? units[c] : NULL, n, data + c, nchan);
-  for (int a = 0; a < nattr && !rc; a++)
-    rc = attrs[a].text ? attr_text(f, attrs[a].key, attrs[a].text) : attr_num(f, attrs[a].key, attrs[a].num);
-  if (f >= 0 && H5Fclose(f) < 0) rc = 1;
+    rc = dataset(f, dcpl, names[c], units ? units[c] : NULL, n, data + c, nchan), name = names[c];
+  for (int a = 0; a < nattr && !rc; a++) {
+    for (int b = 0; b < a && !rc; b++) rc = strcmp(attrs[a].key, attrs[b].key) == 0;
+    if (!rc)
+      rc = attrs[a].text ? attr_text(f, attrs[a].key, attrs[a].text)
+                         : attr_num(f, attrs[a].key, attrs[a].num);
+    what = "attribute ", name = attrs[a].key;
+  }
+  if (f >= 0 && H5Fclose(f) < 0 && !rc) rc = 1, what = "the file", name = "";
   H5Pclose(fcpl);
   H5Pclose(dcpl);
   pthread_mutex_unlock(&h5_lock);
-  if (!rc && rename(tmp, path)) rc = 1;
+  if (!rc && rename(tmp, path)) rc = 1, what = "the file (rename)", name = "";
   if (rc) {
     unlink(tmp);
-    hzu_error(err, HZ_ERR_IO, "%s: writing HDF5 failed", path);
+    hzu_error(err, HZ_ERR_IO, "%s: writing HDF5 failed at %s%s%s%s", path, what, *name ? "'" : "",
+              name, *name ? "'" : "");
   }
   free(tmp);
   return rc ? HZ_ERR_IO : 0;
