@@ -587,6 +587,12 @@ int hz_dataset_merge(const char* out_dir, hz_error* err) {
     o.out_dir = out_dir;
     hz_dataset* ds = hz_dataset_open(&sw, &o, err);
     if (!ds) rc = err && err->code ? err->code : HZ_ERR_INPUT;
+    /* the records are those of the sweep and model the folder names (not one edited since) */
+    if (ds && hzd_identity_check(ds, dp, 1, err) > 0) {
+      rc = err && err->code ? err->code : HZ_ERR_INPUT;
+      hz_dataset_close(ds);
+      ds = NULL;
+    }
     long missing = ds ? hz_dataset_write_manifest(ds, 0, 1, err) : 0;
     if (ds && missing) rc = missing < 0 ? (err && err->code ? err->code : HZ_ERR_IO) : HZ_ERR_INPUT;
     hz_dataset_close(ds);

@@ -66,9 +66,10 @@ struct hz_spec;
 int hzd_identity_build(hz_dataset* ds, const struct hz_spec* spec, hz_error* err);
 /* dataset.yaml's lines for it: identity, then its components under `sweep:`. */
 void hzd_identity_yaml(const hz_dataset* ds, hzd_buf* b);
-/* 0 when the dataset.yaml at path has this identity; an error naming the components that differ;
- * -1 (err untouched) when it has no identity (made by an earlier hertz). */
-int hzd_identity_check(const hz_dataset* ds, const char* path, hz_error* err);
+/* 0 when the dataset.yaml at path has this identity; an error naming the components that differ
+ * (worded for a merge when `merging`); -1 (err untouched) when it has no identity (made by an
+ * earlier hertz). */
+int hzd_identity_check(const hz_dataset* ds, const char* path, int merging, hz_error* err);
 /* Whether dir holds any case record (case_*.rec). */
 int hzd_has_records(const char* dir);
 

@@ -16,6 +16,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include <dirent.h>
 #include <errno.h>
+#include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -136,15 +137,30 @@ static void put_num(hzd_buf* b, double v, const char* unset) {
     hzd_puts(b, unset);
 }
 
+/* A parameter's value as the case resolves it: a number parameter's value as the number it
+ * reads as (1e4, 10000 and 10000.0 are one value), any other as its text. */
+static const char* resolved(const hz_dataset* ds, const char* param, const char* v, char* buf,
+                            size_t n) {
+  for (int i = 0; i < ds->nparam; i++)
+    if (strcmp(ds->param[i], param) == 0 && ds->ptype[i] == HZ_PARAM_NUMBER) {
+      char* end = NULL;
+      double x = strtod(v, &end);
+      if (end != v && !*end && isfinite(x)) return hzu_fmt_double(x, buf, n);
+    }
+  return v;
+}
+
 /* A list of values: all of them while short, else the first ones and the SHA-256 of all. */
-static void put_list(hzd_buf* b, char* const* v, int n) {
+static void put_list(const hz_dataset* ds, const char* param, hzd_buf* b, char* const* v, int n) {
   sha256 h;
   sha_init(&h);
   hzd_buf all = {0};
   for (int i = 0; i < n; i++) {
+    char num[40];
+    const char* x = param ? resolved(ds, param, v[i], num, sizeof num) : v[i];
     if (i) hzd_puts(&all, ", ");
-    put_ascii(&all, v[i]);
-    sha_add(&h, v[i], strlen(v[i]) + 1);
+    put_ascii(&all, x);
+    sha_add(&h, x, strlen(x) + 1);
   }
   if (all.oom) {
     b->oom = 1;
@@ -199,8 +215,8 @@ int hzd_identity_build(hz_dataset* ds, const hz_spec* spec, hz_error* err) {
   hzd_printf(&v, "%llu", (unsigned long long)sw->seed);
   bad |= add(ds, cap, "seed", &v);
   for (int i = 0; i < sw->nset; i++) {
-    char* key = hzu_printf("set.%s", sw->set_name[i]);
-    put_ascii(&v, sw->set_value[i]);
+    char* key = hzu_printf("set.%s", sw->set_name[i]), num[40];
+    put_ascii(&v, resolved(ds, sw->set_name[i], sw->set_value[i], num, sizeof num));
     bad |= !key || add(ds, cap, key, &v);
     free(key);
   }
@@ -212,7 +228,7 @@ int hzd_identity_build(hz_dataset* ds, const hz_spec* spec, hz_error* err) {
   bad |= add(ds, cap, "axes", &v); /* their order numbers the cases */
   for (int a = 0; a < sw->naxis; a++) {
     char* key = hzu_printf("axes.%s", sw->axis[a].name);
-    put_list(&v, sw->axis[a].values, sw->axis[a].n);
+    put_list(ds, sw->axis[a].name, &v, sw->axis[a].values, sw->axis[a].n);
     bad |= !key || add(ds, cap, key, &v);
     free(key);
   }
@@ -227,7 +243,7 @@ int hzd_identity_build(hz_dataset* ds, const hz_spec* spec, hz_error* err) {
   hzd_puts(&v, sw->linsol >= 0 ? hz_linsol_name((hz_linsol)sw->linsol) : "model default");
   bad |= add(ds, cap, "sim.linsol", &v);
   if (sw->nchan)
-    put_list(&v, sw->chan, sw->nchan);
+    put_list(ds, NULL, &v, sw->chan, sw->nchan);
   else
     hzd_puts(&v, "all");
   bad |= add(ds, cap, "sim.channels", &v);
@@ -306,7 +322,7 @@ static void put_short(hzd_buf* b, const char* s, size_t n) {
   }
 }
 
-int hzd_identity_check(const hz_dataset* ds, const char* path, hz_error* err) {
+int hzd_identity_check(const hz_dataset* ds, const char* path, int merging, hz_error* err) {
   FILE* f = fopen(path, "rb");
   if (!f) return hzu_error(err, HZ_ERR_IO, "%s: cannot read: %s", path, strerror(errno));
   yaml_parser_t p;
@@ -355,10 +371,16 @@ int hzd_identity_check(const hz_dataset* ds, const char* path, hz_error* err) {
     }
     if (ndiff > 2) hzd_puts(&m, ndiff == 3 ? " differs" : " differ");
     if (!ndiff) hzd_puts(&m, "its identity differs, its components do not (an edited dataset.yaml?)");
-    rc = hzu_error(err, HZ_ERR_INPUT,
-                   "%s holds the dataset of another sweep, so this one cannot resume there: %s; "
-                   "write this sweep to another folder",
-                   ds->dir, m.s ? m.s : "out of memory");
+    if (merging)
+      rc = hzu_error(err, HZ_ERR_INPUT,
+                     "%s: its cases were run by another sweep than its sweep.yaml and its model "
+                     "give now (the model file changed?), so they cannot be merged: %s",
+                     ds->dir, m.s ? m.s : "out of memory");
+    else
+      rc = hzu_error(err, HZ_ERR_INPUT,
+                     "%s holds the dataset of another sweep, so this one cannot resume there: %s; "
+                     "write this sweep to another folder",
+                     ds->dir, m.s ? m.s : "out of memory");
     free(m.s);
   }
   if (loaded) yaml_document_delete(&doc);

@@ -168,7 +168,7 @@ int hz_dataset_prepare(hz_dataset* ds, hz_error* err) {
    * would mix two sweeps' cases under one manifest */
   int rc = 0, write_info = !exists(dp);
   if (!write_info) {
-    int same = hzd_identity_check(ds, dp, err);
+    int same = hzd_identity_check(ds, dp, 0, err);
     if (same < 0) { /* an earlier hertz's folder: the same sweep file, or nothing */
       if (same_text(sp, ds->sw))
         write_info = 1; /* give it the identity */
@@ -210,6 +210,14 @@ int hz_dataset_case_finished(const hz_dataset* ds, long k) {
 
 /* ---- the manifest --------------------------------------------------------------------------- */
 
+/* Whether a record's row is case k's: "k,case_k.h5,ok," or "k,,failed,". */
+static int own_row(const char* row, long k) {
+  char ok[96], failed[48];
+  snprintf(ok, sizeof ok, "%ld,case_%06ld.h5,ok,", k, k);
+  snprintf(failed, sizeof failed, "%ld,,failed,", k);
+  return strncmp(row, ok, strlen(ok)) == 0 || strncmp(row, failed, strlen(failed)) == 0;
+}
+
 long hz_dataset_write_manifest(hz_dataset* ds, long shard_i, long shard_n, hz_error* err) {
   if (!ds->dir) return hzu_error(err, HZ_ERR_INPUT, "the dataset has no output folder"), -1;
   char* path = shard_n > 1
@@ -219,10 +227,10 @@ long hz_dataset_write_manifest(hz_dataset* ds, long shard_i, long shard_n, hz_er
   hzd_buf all = {0}, tim = {0};
   hzd_manifest_header(ds, &all);
   hzd_puts(&tim, "case,wall_s\n");
-  long missing = 0, first_missing = -1;
+  long missing = 0, first_missing = -1, foreign = -1;
   char* line = NULL;
   size_t cap = 0;
-  for (long k = 0; k < ds->sw->ncase; k++) {
+  for (long k = 0; k < ds->sw->ncase && foreign < 0; k++) {
     if (shard_n > 1 && k % shard_n != shard_i) continue;
     char* rec = hzd_case_file(ds, k, "rec");
     FILE* f = rec ? fopen(rec, "r") : NULL;
@@ -233,13 +241,21 @@ long hz_dataset_write_manifest(hz_dataset* ds, long shard_i, long shard_n, hz_er
     }
     for (int part = 0; part < 2; part++) { /* the row, then the wall time */
       ssize_t n = getline(&line, &cap, f);
-      if (n > 0) hzd_put(part ? &tim : &all, line, (size_t)n);
+      /* the row names its own case and file and nothing else: the manifest never points at a
+       * file outside the folder, whoever wrote the records */
+      if (!part && (n <= 0 || !own_row(line, k))) foreign = k;
+      if (n > 0 && foreign < 0) hzd_put(part ? &tim : &all, line, (size_t)n);
     }
     fclose(f);
   }
   free(line);
   long rc = 0;
-  if (!path || !tpath || all.oom || tim.oom) {
+  if (foreign >= 0) {
+    rc = -1, hzu_error(err, HZ_ERR_INPUT,
+                       "%s/case_%06ld.rec: not the record of case %ld (its row must start with "
+                       "'%ld,case_%06ld.h5,ok,' or '%ld,,failed,'): the folder was edited",
+                       ds->dir, foreign, foreign, foreign, foreign, foreign);
+  } else if (!path || !tpath || all.oom || tim.oom) {
     rc = -1, hzu_error(err, HZ_ERR_MEMORY, "%s: out of memory", ds->dir);
   } else if (missing) {
     rc = missing;

@@ -94,19 +94,69 @@ def _value(s: str) -> Any:
         return s
 
 
+# A case file's name, as a manifest may give it (docs/security.md: datasets from strangers).
+_MAX_NAME = 255    # bytes in one path component
+_MAX_PATH = 4096   # bytes in the whole name
+
+
+def _io_error(msg: str) -> Exception:
+    return _core.HertzIOError(msg)
+
+
+def _case_path(folder: str, name: Any, where: str) -> str:
+    """The path of a case file named by a manifest, or HertzIOError when the name leaves the
+    dataset folder.  A case file is a relative name of plain components (no absolute path, no
+    empty, '.' or '..' component, no NUL or control character, at most 255 bytes a component and
+    4096 in all) that resolves, symbolic links followed, inside the folder: a link within the
+    folder is fine, one that leads out of it is refused."""
+    if not isinstance(name, str) or not name:
+        raise _io_error("%s: the case has no file name" % where)
+    shown = name if len(name) <= 80 else name[:80] + "..."
+    shown = shown.encode("unicode_escape").decode("ascii")
+    bad = None
+    if any(ord(c) < 0x20 or ord(c) == 0x7f for c in name):
+        bad = "holds a NUL or control character"
+    elif len(os.fsencode(name)) > _MAX_PATH:
+        bad = "is longer than %d bytes" % _MAX_PATH
+    elif os.path.isabs(name) or name.startswith(("/", "\\")):
+        bad = "is an absolute path"
+    else:
+        parts = name.split("/")
+        odd = [p for p in parts if p in ("", ".", "..")]
+        if odd:
+            bad = "has a '%s' component" % odd[0] if odd[0] else "has an empty component"
+        elif any(len(os.fsencode(p)) > _MAX_NAME for p in parts):
+            bad = "has a component longer than %d bytes" % _MAX_NAME
+    if bad is None:
+        root = os.path.realpath(folder)
+        full = os.path.realpath(os.path.join(root, name))
+        if os.path.commonpath([root, full]) != root or full == root:
+            bad = "leads outside the dataset folder (through a symbolic link)"
+        else:
+            return os.path.join(folder, name)
+    raise _io_error("%s: case file '%s' %s; a case file must be a name inside the dataset folder"
+                    % (where, shown, bad))
+
+
 class Case:
     """One case of a dataset; its HDF5 file is read only when asked (``case["sensor"]``)."""
 
     def __init__(self, folder: str, row: Dict[str, Any]) -> None:
         self.row = row
         self.id: int = int(row["case"])
-        self.path = os.path.join(folder, str(row["file"]))
+        self.folder = os.fspath(folder)
+        self.path = _case_path(self.folder, row.get("file"), "case %d" % self.id)
         self._attrs: Optional[Dict[str, Any]] = None
 
     def _open(self):
         import h5py  # Debian: python3-h5py
 
-        return h5py.File(self.path, "r")
+        # checked again at every open: the folder may have changed since the manifest was read
+        _case_path(self.folder, self.row.get("file"), "case %d" % self.id)
+        try:
+            return h5py.File(self.path, "r")
+        except OSError as e:  # truncated, not HDF5, missing: say which file
+            raise _io_error("%s (case %d): cannot read it as HDF5: %s" % (self.path, self.id, e)) from e
 
     def __getitem__(self, channel: str) -> np.ndarray:
         with self._open() as f:
@@ -155,10 +205,25 @@ class Dataset:
         self.path = os.fspath(path)
         mp = os.path.join(self.path, manifest)
         self.records: List[Dict[str, Any]] = []
-        with open(mp, newline="", encoding="utf-8") as f:
-            for row in csv.DictReader(f):
-                self.records.append({k: (v if k in ("file", "status", "fault", "message")
-                                         else _value(v)) for k, v in row.items()})
+        with open(mp, newline="", encoding="utf-8", errors="replace") as f:
+            rd = csv.DictReader(f)
+            try:
+                start = 2  # the line a row starts on (a quoted field may span lines)
+                for row in rd:
+                    where, start = "%s:%d" % (mp, start), rd.line_num + 1
+                    if None in row or any(v is None for v in row.values()):
+                        raise _io_error("%s: the row has %s fields than the header"
+                                        % (where, "more" if None in row else "fewer"))
+                    rec = {k: (v if k in ("file", "status", "fault", "message") else _value(v))
+                           for k, v in row.items()}
+                    if not isinstance(rec.get("case"), int):
+                        raise _io_error("%s: 'case' must be a whole number, got %r"
+                                        % (where, row.get("case")))
+                    if rec.get("status") == "ok":  # the files a Case opens: inside the folder
+                        _case_path(self.path, rec.get("file"), "%s: case %d" % (where, rec["case"]))
+                    self.records.append(rec)
+            except csv.Error as e:
+                raise _io_error("%s:%d: not a manifest: %s" % (mp, rd.line_num, e)) from e
         self._ok = [r for r in self.records if r.get("status") == "ok"]
         self.failed: List[Dict[str, Any]] = [r for r in self.records if r.get("status") != "ok"]
 
