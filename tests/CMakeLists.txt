@@ -80,3 +80,4 @@ add_test(NAME linear_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/linear_cli_tes
 hertz_test(test_tables)
 hertz_test(test_spec_build)
 hertz_test(test_channel_sources)
+add_test(NAME sweep_models COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_models_test.sh $<TARGET_FILE:hertz> ${PROJECT_SOURCE_DIR})

@@ -132,4 +132,109 @@ PY
 then ok "a failing case is recorded as failed with its error, the others complete (exit 2)"
 else bad "failing case: rc $rc $(cat "$work/err")"; fi
 
+# 9. parameters named like the dataset's own columns (fault, status, samples, message, case,
+#    model, fs) are stored as param.NAME; a case whose solver fails keeps its true label
+printf 'model: %s\naxes: {fault: [none, crack], c: [2.0, -2.0e4]}\n' "$SRC/tests/models/collide.lua" >"$work/col.yaml"
+"$HERTZ" sweep "$work/col.yaml" --out "$work/col" --jobs 2 >/dev/null 2>"$work/err"
+rc=$?
+if [ $rc -eq 2 ] && "$PY" - "$work/col" <<'PY'
+import csv, sys, h5py
+d = sys.argv[1]
+head = open(d + "/manifest.csv").readline().strip()
+assert head == ("case,file,status,fault,param.fault,param.status,param.samples,param.message,"
+                "param.case,param.model,param.fs,spall,c,samples,steps,rhs_evals,jac_evals,"
+                "err_test_fails,nonlin_conv_fails,message"), head
+rows = list(csv.DictReader(open(d + "/manifest.csv")))
+got = [(r["case"], r["file"], r["status"], r["fault"], r["param.fault"], r["c"]) for r in rows]
+assert got == [("0", "case_000000.h5", "ok", "healthy", "none", "2.0"),
+               ("1", "", "failed", "healthy", "none", "-2.0e4"),
+               ("2", "case_000002.h5", "ok", "crack", "crack", "2.0"),
+               ("3", "", "failed", "crack", "crack", "-2.0e4")], got
+assert rows[3]["message"].startswith("CVODE failed at t = "), rows[3]["message"]
+assert [r["samples"] for r in rows] == ["50", "0", "50", "0"]
+assert {r["param.samples"] for r in rows} == {"3"} and {r["param.message"] for r in rows} == {"hello, world"}
+f = h5py.File(d + "/case_000002.h5", "r")
+a = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f.attrs.items()}
+assert (a["fault"], a["param.fault"], a["case"], a["param.case"]) == ("crack", "crack", 2, 7), a
+assert (a["fs"], a["param.fs"], a["model"], a["param.model"]) == (1000, 1.5, "collide", "m1"), a
+assert (a["param.status"], a["param.samples"], a["param.message"]) == ("fine", 3, "hello, world"), a
+PY
+then ok "parameters named fault, status, samples, message, case, model, fs: stored as param.NAME; the failed crack case is labelled crack (exit 2)"
+else bad "column names: rc $rc, $(cat "$work/err")"; fi
+
+# ... and a model that also declares param.fault: refused at load, nothing written
+printf 'model: %s\n' "$SRC/tests/models/collide_twice.lua" >"$work/col2.yaml"
+"$HERTZ" sweep "$work/col2.yaml" --out "$work/col2" >/dev/null 2>"$work/err"
+rc=$?
+want="hertz: error: $work/col2.yaml: model: parameter 'fault' is stored as 'param.fault' in the dataset ('fault' is a column of the manifest), and the model also declares a parameter 'param.fault': rename one of them"
+if [ $rc -eq 1 ] && [ "$(cat "$work/err")" = "$want" ] && [ ! -e "$work/col2" ]; then ok "fault beside a declared param.fault: '${want#*model: }', exit 1, nothing written"
+else bad "param.fault twice: rc $rc, '$(cat "$work/err")'"; fi
+
+# 10. a folder holds one sweep: another sweep is refused, naming what differs; the same sweep
+#     (written otherwise) resumes
+cp "$SRC/models/examples/two_mass.lua" "$work/tm.lua"
+printf 'model: tm.lua\nsim: {settle: 0.01, duration: 0.02, fs: 1000}\naxes: {k: [1e4, 2e4, 3e4]}\n' >"$work/ia.yaml"
+printf 'model: tm.lua\nsim: {duration: 0.01, fs: 1000}\naxes: {k: [1e4, 4e4]}\n' >"$work/ib.yaml"
+printf '# the same sweep\naxes:\n  k: [10000, 20000.0, 3e+4]\nsim: {fs: 1e3, duration: 0.02, settle: 0.01}\nmodel: tm.lua\n' >"$work/ia2.yaml"
+"$HERTZ" sweep "$work/ia.yaml" --out "$work/id" --jobs 1 >/dev/null 2>&1
+cp "$work/id/manifest.csv" "$work/id.manifest"
+"$HERTZ" sweep "$work/ib.yaml" --out "$work/id" --jobs 1 >/dev/null 2>"$work/err"
+rc=$?
+want="hertz: error: $work/id holds the dataset of another sweep, so this one cannot resume there: axes.k is [10000, 20000, 30000] there, [10000, 40000] in this sweep; sim.settle is 0.01 there, model default in this sweep; and sim.duration differs; write this sweep to another folder"
+if [ $rc -eq 1 ] && [ "$(grep '^hertz: error' "$work/err")" = "$want" ] && cmp -s "$work/id/manifest.csv" "$work/id.manifest" &&
+   [ "$(ls "$work/id"/*.rec | wc -l)" -eq 3 ]; then ok "another sweep into the folder: refused, naming axes.k, sim.settle and sim.duration; the dataset unchanged"
+else bad "another sweep: rc $rc, '$(cat "$work/err")'"; fi
+"$HERTZ" sweep "$work/ia2.yaml" --out "$work/id" --jobs 1 >"$work/out" 2>"$work/err"
+rc=$?
+if [ $rc -eq 0 ] && grep -q "resuming, 3 cases already done" "$work/err" && grep -q " 0 cases run in .* 3 skipped" "$work/out"; then
+  ok "the same sweep reformatted (comments, key order, 1e4 = 10000): resumes, 3 cases already done"
+else bad "same sweep reformatted: rc $rc, $(cat "$work/out" "$work/err")"; fi
+
+# ... the model file edited since: refused, with both SHA-256s
+old=$(sha256sum "$work/tm.lua" | cut -d' ' -f1)
+echo "-- an edit" >>"$work/tm.lua"
+new=$(sha256sum "$work/tm.lua" | cut -d' ' -f1)
+size=$(stat -c %s "$work/tm.lua")
+"$HERTZ" sweep "$work/ia.yaml" --out "$work/id" --jobs 1 >/dev/null 2>"$work/err"
+rc=$?
+want="hertz: error: $work/id holds the dataset of another sweep, so this one cannot resume there: model is sha256 $old (tm.lua, $((size - 11)) bytes) there, sha256 $new (tm.lua, $size bytes) in this sweep; write this sweep to another folder"
+if [ $rc -eq 1 ] && [ "$(grep '^hertz: error' "$work/err")" = "$want" ]; then ok "the model edited since: refused with both SHA-256s (sha256sum's)"
+else bad "model edited: rc $rc, '$(cat "$work/err")', wanted '$want'"; fi
+# ... and --merge of the folder sees it too
+"$HERTZ" sweep --merge "$work/id" >/dev/null 2>"$work/err"
+rc=$?
+if [ $rc -eq 1 ] && grep -qF "$work/id: its cases were run by another sweep than its sweep.yaml and its model give now (the model file changed?), so they cannot be merged: model is sha256 $old" "$work/err"; then
+  ok "--merge after the model changed: refused"
+else bad "merge after model edit: rc $rc, '$(cat "$work/err")'"; fi
+cp "$SRC/models/examples/two_mass.lua" "$work/tm.lua"
+
+# ... a folder from an earlier hertz (no identity): the same sweep file resumes and gains the
+#     identity; another is refused
+sed -i '/^identity:/,$d' "$work/id/dataset.yaml"
+"$HERTZ" sweep "$work/ib.yaml" --out "$work/id" --jobs 1 >/dev/null 2>"$work/err"
+rc=$?
+want="hertz: error: $work/id holds a dataset without a sweep identity (made by an earlier hertz) whose sweep.yaml differs from this sweep, so this one cannot resume there; write this sweep to another folder"
+if [ $rc -eq 1 ] && [ "$(grep '^hertz: error' "$work/err")" = "$want" ]; then ok "a folder without identity, another sweep: refused"
+else bad "no identity, other sweep: rc $rc, '$(cat "$work/err")'"; fi
+"$HERTZ" sweep "$work/ia.yaml" --out "$work/id" --jobs 1 >/dev/null 2>"$work/err"
+rc=$?
+if [ $rc -eq 0 ] && grep -q "resuming, 3 cases already done" "$work/err" && grep -q "^identity: [0-9a-f]\{64\}$" "$work/id/dataset.yaml"; then
+  ok "a folder without identity, the same sweep file: resumes and gains the identity"
+else bad "no identity, same sweep: rc $rc, '$(cat "$work/err")'"; fi
+
+# ... case records without dataset.yaml: refused; a record that names another file: refused
+mkdir -p "$work/norec" && cp "$work/id/case_000000.rec" "$work/norec/"
+"$HERTZ" sweep "$work/ia.yaml" --out "$work/norec" --jobs 1 >/dev/null 2>"$work/err"
+rc=$?
+if [ $rc -eq 1 ] && [ "$(grep '^hertz: error' "$work/err")" = "hertz: error: $work/norec holds case records but no dataset.yaml: they cannot be told to be this sweep's; write this sweep to another folder" ]; then
+  ok "case records without dataset.yaml: refused"
+else bad "records without dataset.yaml: rc $rc, '$(cat "$work/err")'"; fi
+sed -i '1s#^1,case_000001.h5,#1,../../../etc/passwd,#' "$work/id/case_000001.rec"
+"$HERTZ" sweep --merge "$work/id" >/dev/null 2>"$work/err"
+rc=$?
+want="hertz: error: $work/id/case_000001.rec: not the record of case 1 (its row must start with '1,case_000001.h5,ok,' or '1,,failed,'): the folder was edited"
+if [ $rc -eq 1 ] && [ "$(grep '^hertz: error' "$work/err")" = "$want" ] && cmp -s "$work/id/manifest.csv" "$work/id.manifest"; then
+  ok "a record naming ../../../etc/passwd: --merge refuses it, the manifest unchanged"
+else bad "foreign record: rc $rc, '$(cat "$work/err")'"; fi
+
 finish
