@@ -95,8 +95,10 @@ void hz_dataset_close(hz_dataset* ds);
 /* Compiles every case of the shard (o->jobs threads); an impossible case is an error naming the
  * case, its axis values and why. */
 int hz_dataset_validate(hz_dataset* ds, hz_error* err);
-/* Creates the folder with its copy of the sweep (sweep.yaml) and dataset.yaml, and removes the
- * temporary files an interrupted run left. */
+/* Creates the folder with its copy of the sweep (sweep.yaml) and dataset.yaml (with the sweep's
+ * identity), and removes the temporary files an interrupted run left.  A folder that holds
+ * another sweep's dataset is refused (HZ_ERR_INPUT, naming what differs), so a resume never
+ * mixes two sweeps. */
 int hz_dataset_prepare(hz_dataset* ds, hz_error* err);
 /* The case ids of the shard, in order (borrowed), and whether case k has its record. */
 const long* hz_dataset_cases(const hz_dataset* ds, long* n);
