@@ -166,7 +166,7 @@ else bad "column names: rc $rc, $(cat "$work/err")"; fi
 printf 'model: %s\n' "$SRC/tests/models/collide_twice.lua" >"$work/col2.yaml"
 "$HERTZ" sweep "$work/col2.yaml" --out "$work/col2" >/dev/null 2>"$work/err"
 rc=$?
-want="hertz: error: $work/col2.yaml: model: parameter 'fault' is stored as 'param.fault' in the dataset ('fault' is a column of the manifest), and the model also declares a parameter 'param.fault': rename one of them"
+want="hertz: error: $work/col2.yaml: model: parameter 'fault' is stored as 'param.fault' in the dataset ('fault' is one of the dataset's own columns), and the model also declares a parameter 'param.fault': rename one of them"
 if [ $rc -eq 1 ] && [ "$(cat "$work/err")" = "$want" ] && [ ! -e "$work/col2" ]; then ok "fault beside a declared param.fault: '${want#*model: }', exit 1, nothing written"
 else bad "param.fault twice: rc $rc, '$(cat "$work/err")'"; fi
 

@@ -126,14 +126,16 @@ hz_dataset* hz_dataset_open(const hz_sweep* sw, const hz_dataset_options* o, hz_
   /* every column of the manifest has one name: a parameter stored as param.NAME must not meet
    * another parameter declared under that very name */
   int bad = 0;
-  for (int i = 0; !bad && i < ds->nparam; i++)
+  for (int i = 0; !bad && i < ds->nparam; i++) {
+    if (strcmp(ds->column[i], ds->param[i]) == 0) continue; /* stored under its own name */
     for (int j = 0; !bad && j < ds->nparam; j++)
-      if (i != j && strcmp(ds->column[i], ds->param[j]) == 0)
+      if (strcmp(ds->column[i], ds->param[j]) == 0)
         bad = hzu_error(err, HZ_ERR_INPUT,
-                        "%s: model: parameter '%s' is stored as '%s' in the dataset ('%s' is a "
-                        "column of the manifest), and the model also declares a parameter '%s': "
-                        "rename one of them",
+                        "%s: model: parameter '%s' is stored as '%s' in the dataset ('%s' is one "
+                        "of the dataset's own columns), and the model also declares a parameter "
+                        "'%s': rename one of them",
                         sw->path, ds->param[i], ds->column[i], ds->param[i], ds->param[j]);
+  }
   if (bad) return hz_dataset_close(ds), NULL;
   /* every name in the sweep is a declared parameter */
   char* known = NULL;

@@ -304,9 +304,12 @@ void hzd_identity_yaml(const hz_dataset* ds, hzd_buf* b) {
   hzd_puts(b, "# what the identity is the SHA-256 of; a run into this folder resumes only the same sweep\n");
   hzd_puts(b, "sweep:\n");
   for (int i = 0; i < ds->nid; i++) {
-    hzd_puts(b, "  ");
+    /* YAML limits a simple key to 1024 characters: a longer one (a parameter's long name) is
+     * written as an explicit key */
+    int explicit_key = strlen(ds->id_key[i]) > 512;
+    hzd_puts(b, explicit_key ? "  ? " : "  ");
     put_quoted(b, ds->id_key[i]);
-    hzd_puts(b, ": ");
+    hzd_puts(b, explicit_key ? "\n  : " : ": ");
     put_quoted(b, ds->id_val[i]);
     hzd_puts(b, "\n");
   }
@@ -334,7 +337,10 @@ int hzd_identity_check(const hz_dataset* ds, const char* path, int merging, hz_e
   int rc = 0;
   const char* id = root ? hz_yaml_scalar(hz_yaml_get(&doc, root, "identity")) : NULL;
   yaml_node_t* comp = root ? hz_yaml_get(&doc, root, "sweep") : NULL;
-  if (!root || root->type != YAML_MAPPING_NODE) {
+  if (!loaded) {
+    rc = hzu_error(err, HZ_ERR_INPUT, "%s: not YAML (line %zu: %s)", path, p.problem_mark.line + 1,
+                   p.problem ? p.problem : "?");
+  } else if (!root || root->type != YAML_MAPPING_NODE) {
     rc = hzu_error(err, HZ_ERR_INPUT, "%s: not a dataset description (not a YAML mapping)", path);
   } else if (!id) {
     rc = -1; /* made before datasets had an identity: the caller decides */
@@ -384,8 +390,6 @@ int hzd_identity_check(const hz_dataset* ds, const char* path, int merging, hz_e
     free(m.s);
   }
   if (loaded) yaml_document_delete(&doc);
-  else rc = hzu_error(err, HZ_ERR_INPUT, "%s: not YAML (line %zu: %s)", path,
-                      p.problem_mark.line + 1, p.problem ? p.problem : "?");
   yaml_parser_delete(&p);
   fclose(f);
   return rc;
