@@ -237,4 +237,13 @@ if [ $rc -eq 1 ] && [ "$(grep '^hertz: error' "$work/err")" = "$want" ] && cmp -
   ok "a record naming ../../../etc/passwd: --merge refuses it, the manifest unchanged"
 else bad "foreign record: rc $rc, '$(cat "$work/err")'"; fi
 
+# ... a dataset.yaml larger than the limit for files read back: refused before it is parsed
+head -c 1100000 /dev/zero | tr '\0' '#' >>"$work/id/dataset.yaml"
+HERTZ_MAX_DATA_MB=1 "$HERTZ" sweep "$work/ia.yaml" --out "$work/id" --jobs 1 >/dev/null 2>"$work/err"
+rc=$?
+size=$(stat -c %s "$work/id/dataset.yaml")
+want="hertz: error: $work/id/dataset.yaml: $size bytes, above the limit of 1 MiB for a file read back (raise it with HERTZ_MAX_DATA_MB)"
+if [ $rc -eq 1 ] && [ "$(grep '^hertz: error' "$work/err")" = "$want" ]; then ok "a 1.1 MB dataset.yaml under HERTZ_MAX_DATA_MB=1: refused, naming the limit"
+else bad "big dataset.yaml: rc $rc, '$(cat "$work/err")'"; fi
+
 finish

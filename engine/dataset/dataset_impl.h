@@ -70,6 +70,8 @@ void hzd_identity_yaml(const hz_dataset* ds, hzd_buf* b);
  * (worded for a merge when `merging`); -1 (err untouched) when it has no identity (made by an
  * earlier hertz). */
 int hzd_identity_check(const hz_dataset* ds, const char* path, int merging, hz_error* err);
+/* An error when the file at path is larger than the limit for files read back (data MiB). */
+int hzd_too_big(const char* path, hz_error* err);
 /* Whether dir holds any case record (case_*.rec). */
 int hzd_has_records(const char* dir);
 

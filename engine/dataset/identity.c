@@ -21,6 +21,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "dataset_impl.h"
 #include "hertz_io.h"
@@ -325,7 +326,18 @@ static void put_short(hzd_buf* b, const char* s, size_t n) {
   }
 }
 
+int hzd_too_big(const char* path, hz_error* err) {
+  struct stat st;
+  long mb = hzu_limit(HZU_LIM_DATA_MB);
+  if (stat(path, &st) == 0 && st.st_size > (off_t)mb * 1048576)
+    return hzu_error(err, HZ_ERR_INPUT, "%s: %lld bytes, above the limit of %ld MiB for a file read "
+                     "back (raise it with %s)", path, (long long)st.st_size, mb,
+                     hzu_limit_env(HZU_LIM_DATA_MB));
+  return 0;
+}
+
 int hzd_identity_check(const hz_dataset* ds, const char* path, int merging, hz_error* err) {
+  if (hzd_too_big(path, err)) return err && err->code ? err->code : HZ_ERR_INPUT;
   FILE* f = fopen(path, "rb");
   if (!f) return hzu_error(err, HZ_ERR_IO, "%s: cannot read: %s", path, strerror(errno));
   yaml_parser_t p;

@@ -234,6 +234,11 @@ long hz_dataset_write_manifest(hz_dataset* ds, long shard_i, long shard_n, hz_er
     if (shard_n > 1 && k % shard_n != shard_i) continue;
     char* rec = hzd_case_file(ds, k, "rec");
     FILE* f = rec ? fopen(rec, "r") : NULL;
+    if (f && hzd_too_big(rec, err)) {
+      fclose(f);
+      free(rec), free(line), free(all.s), free(tim.s), free(path), free(tpath);
+      return -1;
+    }
     free(rec);
     if (!f) {
       if (!missing++) first_missing = k;
