@@ -47,7 +47,9 @@ static const uint32_t K[64] = {
     0x19a4c116, 0x1e376c08, 0x2748774c, 0x34b0bcb5, 0x391c0cb3, 0x4ed8aa4a, 0x5b9cca4f, 0x682e6ff3,
     0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7, 0xc67178f2};
 
-static uint32_t ror(uint32_t x, int n) { return (x >> n) | (x << (32 - n)); }
+/* rotate right by n (1..31); the low bits are masked before the shift so that no bit is shifted
+ * out (what UBSan's unsigned-shift-base check flags) */
+static uint32_t ror(uint32_t x, int n) { return (x >> n) | ((x & ((1u << n) - 1u)) << (32 - n)); }
 
 static void sha_block(sha256* s, const unsigned char* p) {
   uint32_t w[64];
