@@ -94,8 +94,8 @@ static int check_model(const char* path) {
             path, name ? name : "?", src ? src : "?", want ? want : "?");
       checked++;
     }
-    CHECK(checked == m->nchan && checked > 0, "%s: %d of %d channels in the sidecar", path,
-          checked, m->nchan);
+    CHECK(checked == m->nchan && checked > 0, "%s: %d of %d channels in the sidecar", path, checked,
+          m->nchan);
     yaml_document_delete(&doc);
   }
   yaml_parser_delete(&p);

@@ -47,7 +47,8 @@ static int declared(const hz_dataset* ds, const char* name) {
 
 void hz_dataset_close(hz_dataset* ds) {
   if (!ds) return;
-  for (int i = 0; i < ds->nparam; i++) free(ds->param[i]), free(ds->column[i]), free(ds->pdefault[i]);
+  for (int i = 0; i < ds->nparam; i++)
+    free(ds->param[i]), free(ds->column[i]), free(ds->pdefault[i]);
   free(ds->param);
   free(ds->is_label);
   free(ds->column), free(ds->ptype), free(ds->selector), free(ds->pdefault);
@@ -94,7 +95,8 @@ hz_dataset* hz_dataset_open(const hz_sweep* sw, const hz_dataset_options* o, hz_
   ds->ptype = calloc((size_t)(np ? np : 1), sizeof *ds->ptype);
   ds->selector = calloc((size_t)(np ? np : 1), sizeof *ds->selector);
   ds->pdefault = calloc((size_t)(np ? np : 1), sizeof *ds->pdefault);
-  int oom = !ds->param || !ds->is_label || !ds->column || !ds->ptype || !ds->selector || !ds->pdefault;
+  int oom =
+      !ds->param || !ds->is_label || !ds->column || !ds->ptype || !ds->selector || !ds->pdefault;
   for (int i = 0; !oom && i < np; i++) {
     const hz_model_param* sp = &spec->param[i];
     const char* nm = sp->name;

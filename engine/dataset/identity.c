@@ -119,7 +119,8 @@ static int add(hz_dataset* ds, int cap[2], const char* key, hzd_buf* val) {
   hzd_buf k = {0};
   put_ascii(&k, key);
   hzd_puts(&k, ""), hzd_puts(val, ""); /* both allocated, even when empty */
-  int bad = k.oom || val->oom || hzu_reserve(&ds->id_key, &cap[0], ds->nid + 1, sizeof *ds->id_key) ||
+  int bad = k.oom || val->oom ||
+            hzu_reserve(&ds->id_key, &cap[0], ds->nid + 1, sizeof *ds->id_key) ||
             hzu_reserve(&ds->id_val, &cap[1], ds->nid + 1, sizeof *ds->id_val);
   if (bad) {
     free(k.s), free(val->s);
@@ -187,7 +188,9 @@ int hzd_identity_build(hz_dataset* ds, const hz_spec* spec, hz_error* err) {
   bad |= add(ds, cap, "hertz", &v);
   /* the model file's content: its path may change, what it says may not */
   FILE* f = fopen(sw->model, "rb");
-  if (!f) return hzu_error(err, HZ_ERR_IO, "%s: cannot read %s: %s", sw->path, sw->model, strerror(errno));
+  if (!f)
+    return hzu_error(err, HZ_ERR_IO, "%s: cannot read %s: %s", sw->path, sw->model,
+                     strerror(errno));
   sha256 h;
   sha_init(&h);
   unsigned char chunk[8192];
@@ -210,7 +213,8 @@ int hzd_identity_build(hz_dataset* ds, const hz_spec* spec, hz_error* err) {
     char lim[96];
     snprintf(lim, sizeof lim, "%d|%.17g|%.17g", (int)p->type, p->min, p->max);
     const char* parts[] = {p->name, p->fallback, p->unit, p->choices ? p->choices : "", lim};
-    for (int k = 0; k < 5; k++) sha_add(&h, parts[k] ? parts[k] : "", strlen(parts[k] ? parts[k] : "") + 1);
+    for (int k = 0; k < 5; k++)
+      sha_add(&h, parts[k] ? parts[k] : "", strlen(parts[k] ? parts[k] : "") + 1);
   }
   sha_hex(&h, hex);
   hzd_printf(&v, "%d declared, sha256 %s", spec->nparam, hex);
@@ -218,7 +222,7 @@ int hzd_identity_build(hz_dataset* ds, const hz_spec* spec, hz_error* err) {
   hzd_printf(&v, "%llu", (unsigned long long)sw->seed);
   bad |= add(ds, cap, "seed", &v);
   for (int i = 0; i < sw->nset; i++) {
-    char* key = hzu_printf("set.%s", sw->set_name[i]), num[40];
+    char *key = hzu_printf("set.%s", sw->set_name[i]), num[40];
     put_ascii(&v, resolved(ds, sw->set_name[i], sw->set_value[i], num, sizeof num));
     bad |= !key || add(ds, cap, key, &v);
     free(key);
@@ -255,8 +259,10 @@ int hzd_identity_build(hz_dataset* ds, const hz_spec* spec, hz_error* err) {
   if (sw->noise_rms > 0) hzd_printf(&v, "rms %s, ", hzu_fmt_double(sw->noise_rms, t1, sizeof t1));
   static const char* colors[] = {"white", "pink", "band"};
   if (sw->noise || sw->noise_rms > 0)
-    hzd_printf(&v, "%s %s..%s Hz, ", colors[sw->noise_color >= 0 && sw->noise_color < 3 ? sw->noise_color : 0],
-               hzu_fmt_double(sw->noise_lo, t2, sizeof t2), hzu_fmt_double(sw->noise_hi, t3, sizeof t3));
+    hzd_printf(&v, "%s %s..%s Hz, ",
+               colors[sw->noise_color >= 0 && sw->noise_color < 3 ? sw->noise_color : 0],
+               hzu_fmt_double(sw->noise_lo, t2, sizeof t2),
+               hzu_fmt_double(sw->noise_hi, t3, sizeof t3));
   else
     hzd_puts(&v, "the model's floor, ");
   hzd_printf(&v, "seed %llu", (unsigned long long)sw->noise_seed);
@@ -304,7 +310,9 @@ static void put_quoted(hzd_buf* b, const char* s) {
 
 void hzd_identity_yaml(const hz_dataset* ds, hzd_buf* b) {
   hzd_printf(b, "identity: %s\n", ds->id_hex);
-  hzd_puts(b, "# what the identity is the SHA-256 of; a run into this folder resumes only the same sweep\n");
+  hzd_puts(b,
+           "# what the identity is the SHA-256 of; a run into this folder resumes only the same "
+           "sweep\n");
   hzd_puts(b, "sweep:\n");
   for (int i = 0; i < ds->nid; i++) {
     /* YAML limits a simple key to 1024 characters: a longer one (a parameter's long name) is
@@ -332,9 +340,10 @@ int hzd_too_big(const char* path, hz_error* err) {
   struct stat st;
   long mb = hzu_limit(HZU_LIM_DATA_MB);
   if (stat(path, &st) == 0 && st.st_size > (off_t)mb * 1048576)
-    return hzu_error(err, HZ_ERR_INPUT, "%s: %lld bytes, above the limit of %ld MiB for a file read "
-                     "back (raise it with %s)", path, (long long)st.st_size, mb,
-                     hzu_limit_env(HZU_LIM_DATA_MB));
+    return hzu_error(err, HZ_ERR_INPUT,
+                     "%s: %lld bytes, above the limit of %ld MiB for a file read "
+                     "back (raise it with %s)",
+                     path, (long long)st.st_size, mb, hzu_limit_env(HZU_LIM_DATA_MB));
   return 0;
 }
 
@@ -377,7 +386,8 @@ int hzd_identity_check(const hz_dataset* ds, const char* path, int merging, hz_e
       }
       ndiff++;
     }
-    for (yaml_node_pair_t* kv = comp && comp->type == YAML_MAPPING_NODE ? comp->data.mapping.pairs.start : NULL;
+    for (yaml_node_pair_t* kv =
+             comp && comp->type == YAML_MAPPING_NODE ? comp->data.mapping.pairs.start : NULL;
          kv && kv < comp->data.mapping.pairs.top; kv++) { /* there, not here */
       const char* k = hz_yaml_scalar(yaml_document_get_node(&doc, kv->key));
       int here = 0;
@@ -390,7 +400,8 @@ int hzd_identity_check(const hz_dataset* ds, const char* path, int merging, hz_e
       ndiff++;
     }
     if (ndiff > 2) hzd_puts(&m, ndiff == 3 ? " differs" : " differ");
-    if (!ndiff) hzd_puts(&m, "its identity differs, its components do not (an edited dataset.yaml?)");
+    if (!ndiff)
+      hzd_puts(&m, "its identity differs, its components do not (an edited dataset.yaml?)");
     if (merging)
       rc = hzu_error(err, HZ_ERR_INPUT,
                      "%s: its cases were run by another sweep than its sweep.yaml and its model "
