@@ -43,7 +43,7 @@ import csv, sys, h5py
 d, params, sel = sys.argv[1], sys.argv[2], sys.argv[3]
 # the dataset's own names (docs/datasets.md 3): a parameter of one of these names is param.NAME
 own = {"case", "file", "status", "fault", "samples", "steps", "rhs_evals", "jac_evals",
-       "err_test_fails", "nonlin_conv_fails", "message", "model", "hertz", "fs", "t_start", "rtol",
+       "err_test_fails", "nonlin_conv_fails", "recoveries", "message", "model", "hertz", "fs", "t_start", "rtol",
        "snr_db", "measurement_noise_rms", "measurement_adc_bits"}
 declared = [l.split()[0] for l in open(params).read().splitlines()[1:]]
 col = {p: ("param." + p if p in own else p) for p in declared}
@@ -51,7 +51,7 @@ head = open(d + "/manifest.csv").readline().rstrip("\n").split(",")
 assert head[:4] == ["case", "file", "status", "fault"], head
 assert head[4:4 + len(declared)] == [col[p] for p in declared], (head, declared)
 assert head[4 + len(declared):] == ["samples", "steps", "rhs_evals", "jac_evals",
-                                    "err_test_fails", "nonlin_conv_fails", "message"], head
+                                    "err_test_fails", "nonlin_conv_fails", "recoveries", "message"], head
 assert len(set(head)) == len(head), "a column twice: %s" % head
 rows = list(csv.DictReader(open(d + "/manifest.csv")))
 labels = []

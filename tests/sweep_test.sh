@@ -143,7 +143,7 @@ d = sys.argv[1]
 head = open(d + "/manifest.csv").readline().strip()
 assert head == ("case,file,status,fault,param.fault,param.status,param.samples,param.message,"
                 "param.case,param.model,param.fs,spall,c,samples,steps,rhs_evals,jac_evals,"
-                "err_test_fails,nonlin_conv_fails,message"), head
+                "err_test_fails,nonlin_conv_fails,recoveries,message"), head
 rows = list(csv.DictReader(open(d + "/manifest.csv")))
 got = [(r["case"], r["file"], r["status"], r["fault"], r["param.fault"], r["c"]) for r in rows]
 assert got == [("0", "case_000000.h5", "ok", "healthy", "none", "2.0"),

@@ -86,8 +86,8 @@ char* hzd_case_file(const hz_dataset* ds, long k, const char* ext) {
  * or attribute added to the dataset is added here. */
 static const char* const reserved[] = {
     "case", "file", "status", "fault", "samples", "steps", "rhs_evals", "jac_evals",
-    "err_test_fails", "nonlin_conv_fails", "message", "model", "hertz", "fs", "t_start", "rtol",
-    "snr_db", "measurement_noise_rms", "measurement_adc_bits", NULL};
+    "err_test_fails", "nonlin_conv_fails", "recoveries", "message", "model", "hertz", "fs",
+    "t_start", "rtol", "snr_db", "measurement_noise_rms", "measurement_adc_bits", NULL};
 
 char* hzd_column(const char* name) {
   for (int i = 0; reserved[i]; i++)
