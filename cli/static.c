@@ -154,9 +154,9 @@ int hz_cmd_static(int argc, char** argv) {
     printf("{\"model\": ");
     hz_cli_json_string(stdout, m->name);
     printf(
-        ", \"converged\": true, \"iterations\": %d, \"coarse_iterations\": %d, \"residual\": %.6g, \"load_scale\": %.6g, "
+        ", \"converged\": true, \"iterations\": %d, \"coarse_iterations\": %d, \"continuation_iterations\": %d, \"residual\": %.6g, \"load_scale\": %.6g, "
         "\"net_load\": %.6g, \"samples\": %d, \"window_s\": %.9g, \"reference_dof\": ",
-        rep.iterations, rep.coarse_iterations, rep.residual, rep.load_scale, rep.net_load, rep.samples, rep.window);
+        rep.iterations, rep.coarse_iterations, rep.continuation_iterations, rep.residual, rep.load_scale, rep.net_load, rep.samples, rep.window);
     if (ref)
       hz_cli_json_string(stdout, ref);
     else
@@ -202,6 +202,10 @@ int hz_cmd_static(int argc, char** argv) {
     if (rep.coarse_iterations)
       printf("            after a coarse start of %d iterations on %d samples%s\n",
              abs(rep.coarse_iterations), so.coarse_samples, rep.coarse_iterations < 0 ? " (failed: full solve from the start)" : "");
+    if (rep.continuation_iterations)
+      printf("            then %d Newton steps with an energy line search (KINSOL's line search "
+             "stalled)\n",
+             rep.continuation_iterations);
     printf("\n%-22s %16s %16s\n", "DOF", "q (m | rad)", "v (m/s | rad/s)");
     for (int j = 0; j < m->ndof; j++)
       printf("%-22s %16.9g %16.9g\n", m->dof_name[j], y[j], y[m->ndof + j]);

@@ -62,6 +62,8 @@ typedef struct hz_static_report {
   double window;     /* averaging window, s (0 when frozen) */
   int coarse_iterations; /* those of the coarse start before it (0: none; negative: it failed and
                           * the full solve started from the initial state) */
+  int continuation_iterations; /* steps of the pseudo-transient continuation that took over
+                                * where Newton's line search stalled (0: not needed) */
 } hz_static_report;
 
 /* Solve for the operating point.  y (nstate) receives q at equilibrium, v = v0, multipliers 0.

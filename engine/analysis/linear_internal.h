@@ -11,13 +11,25 @@
 /* Largest model the dense analyses accept (the state-space eigenproblem is 2n x 2n). */
 #define HZL_MAX_DOF 3000
 
-/* Samples of the steady rotation: y_k = [q + v0 tau_k, v0], t_k = t + tau_k, equal weights. */
+/* Bodies carried round by a carrier (planets, their journals) whose steady motion the averaging
+ * follows on its circle; more than this many are refused. */
+#define HZL_MAX_CARRIED 256
+
+/* Samples of the steady rotation: y_k = [q + v0 tau_k, v0], t_k = t + tau_k, equal weights.
+ * A carried body's (x, y) instead turns about its carrier's centre at the carrier's speed w:
+ * q_k = R(w tau_k) (P + u) - P, v_k = w J R(w tau_k) (P + u), u = (q_x, q_y) its displacement in
+ * the carrier's frame, P its radius vector from the centre, read off its initial velocity
+ * v0 = w J P (physics.md 14.1). */
 typedef struct hzl_points {
   int n;             /* samples */
   double tau0, dtau; /* tau_k = tau0 + k dtau */
   double t;          /* time of the operating point */
   double window;     /* n dtau, or 0 when frozen */
   int ref;           /* reference DOF (held angle of the free rotation), -1 none */
+  int ncar;          /* carried bodies (their x, y DOFs, carrier DOF, w, P) */
+  int ncar_wanted;   /* carried bodies found (more than HZL_MAX_CARRIED: refused) */
+  int car_x[HZL_MAX_CARRIED], car_y[HZL_MAX_CARRIED], car_c[HZL_MAX_CARRIED];
+  double car_w[HZL_MAX_CARRIED], car_px[HZL_MAX_CARRIED], car_py[HZL_MAX_CARRIED];
 } hzl_points;
 
 /* The reference DOF and the averaging window of model m under options o. */

@@ -22,6 +22,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include "gear_mesh.h"
 #include "linear_internal.h"
 #include "sundials_compat.h"
 
@@ -48,8 +49,65 @@ void hz_static_options_default(hz_static_options* o) {
 
 /* ---- samples of the steady rotation -------------------------------------------------------- */
 
+static int ends_with(const char* s, const char* suffix) {
+  size_t n = strlen(s), k = strlen(suffix);
+  return n >= k && strcmp(s + n - k, suffix) == 0;
+}
+
+/* An angle that carries bodies round: the carrier of a carried gear mesh (its local DOF 6), or
+ * the rotation that turns a pin's point (the one angle a pin binds). */
+static int is_carrier(const hz_model* m, int c) {
+  for (int e = 0; e < m->nelem; e++) {
+    const char* ty = m->elem_type[e]->name;
+    const int* loc = m->loc_dof + m->elem_locadr[e];
+    int nl = m->elem_locnum[e];
+    if (strcmp(ty, "gear_mesh") == 0) {
+      hz_gear_info gi;
+      hz_gear_mesh_info(m->elem_impl[e], &gi);
+      if (gi.carried && nl > 6 && loc[6] == c) return 1;
+    } else if (strcmp(ty, "pin") == 0) {
+      for (int a = 0; a < nl; a++)
+        if (loc[a] == c) return 1;
+    }
+  }
+  return 0;
+}
+
+/* The carried bodies: a body's (x, y) that moves at the start (v0 != 0) and is bound, by some
+ * element, together with a turning carrier (is_carrier, v0 != 0).  In the steady motion such a
+ * body goes round on the carrier, not along a straight line: a planet, its journal.  Its radius
+ * vector from the carrier's centre follows from v0 = w J P. */
+static void find_carried(const hz_model* m, hzl_points* p) {
+  for (int jx = 0; jx < m->ndof; jx++) {
+    if (m->dof_kind[jx] == HZE_ANGLE || !ends_with(m->dof_name[jx], ".x")) continue;
+    int jy = -1;
+    for (int j = 0; j < m->ndof && jy < 0; j++)
+      if (j != jx && m->dof_elem[j] == m->dof_elem[jx] && m->dof_kind[j] != HZE_ANGLE &&
+          ends_with(m->dof_name[j], ".y"))
+        jy = j;
+    if (jy < 0 || (m->v0[jx] == 0.0 && m->v0[jy] == 0.0)) continue;
+    int carrier = -1;
+    for (int e = 0; e < m->nelem && carrier < 0; e++) {
+      const int* loc = m->loc_dof + m->elem_locadr[e];
+      int nl = m->elem_locnum[e], binds = 0;
+      for (int a = 0; a < nl; a++) binds |= loc[a] == jx || loc[a] == jy;
+      for (int a = 0; a < nl && binds && carrier < 0; a++)
+        if (m->dof_kind[loc[a]] == HZE_ANGLE && m->v0[loc[a]] != 0.0 && is_carrier(m, loc[a]))
+          carrier = loc[a];
+    }
+    if (carrier < 0) continue;
+    if (p->ncar_wanted++ >= HZL_MAX_CARRIED) continue;
+    int i = p->ncar++;
+    double w = m->v0[carrier];
+    p->car_x[i] = jx, p->car_y[i] = jy, p->car_c[i] = carrier, p->car_w[i] = w;
+    p->car_px[i] = m->v0[jy] / w;
+    p->car_py[i] = -m->v0[jx] / w;
+  }
+}
+
 void hzl_points_setup(const hz_model* m, const hz_point_options* o, hzl_points* p) {
   memset(p, 0, sizeof *p);
+  find_carried(m, p);
   p->t = o->t;
   p->ref = -1;
   double vmax = 0.0, vslow = HUGE_VAL;
@@ -91,6 +149,20 @@ void hzl_point_state(const hz_model* m, const hzl_points* p, int k, const double
     yk[nd + j] = p->ref >= 0 ? m->v0[j] : y[nd + j];
   }
   for (int c = m->zadr; c < m->nstate; c++) yk[c] = y[c]; /* element states, multipliers */
+  for (int i = 0; i < p->ncar; i++) {
+    int jx = p->car_x[i], jy = p->car_y[i];
+    double w = p->car_w[i], a = w * tau, h = sin(0.5 * a);
+    double c = cos(a), s = sin(a), cm1 = -2.0 * h * h; /* cos a - 1 without cancellation */
+    double px = p->car_px[i], py = p->car_py[i], ux = y[jx], uy = y[jy];
+    /* R (P + u) - P, exactly u at tau = 0 */
+    yk[jx] = cm1 * px - s * py + c * ux - s * uy;
+    yk[jy] = s * px + cm1 * py + s * ux + c * uy;
+    if (p->ref >= 0) {
+      double X = px + ux, Y = py + uy;
+      yk[nd + jx] = -w * (s * X + c * Y);
+      yk[nd + jy] = w * (c * X - s * Y);
+    }
+  }
 }
 
 
@@ -172,6 +244,7 @@ typedef struct solve_ctx {
   double* fmean; /* (ndof) */
   double* Kq;    /* (ndof x ndof) mean df/dq */
   double* shift; /* (ndof) mass-proportional shift of the Newton matrix */
+  int* car_of;   /* (ndof) carried body of each DOF (hzl_points), -1 */
   int failed;
 } solve_ctx;
 
@@ -179,23 +252,95 @@ static void set_unknowns(solve_ctx* c, const double* u) {
   for (int i = 0; i < c->n; i++) c->y[c->idx[i]] = u[i];
 }
 
+/* The mean generalized forces: the equations of the operating point.  A carried body's force is
+ * taken in its carrier's frame, R(-w tau) f, and must supply its centripetal force there:
+ * m a = f with a = -w^2 R(w tau) (P + u) gives R(-w tau) f + m w^2 (P + u) = 0 at every sample
+ * (a fixed-frame mean of f would be a mean over directions that turn). */
 static int mean_forces(const hz_model* m, hz_data* d, const hzl_points* p, const double* y,
                        double* yk, double* fmean) {
   memset(fmean, 0, (size_t)m->ndof * sizeof *fmean);
   for (int k = 0; k < p->n; k++) {
     hzl_point_state(m, p, k, y, yk);
     if (hz_assemble_forces(m, d, p->t + p->tau0 + k * p->dtau, yk)) return -1;
+    for (int i = 0; i < p->ncar; i++) {
+      int jx = p->car_x[i], jy = p->car_y[i];
+      double a = p->car_w[i] * (p->tau0 + k * p->dtau), c = cos(a), s = sin(a);
+      double fx = d->f[jx], fy = d->f[jy];
+      d->f[jx] = c * fx + s * fy;
+      d->f[jy] = -s * fx + c * fy;
+    }
     for (int j = 0; j < m->ndof; j++) fmean[j] += d->f[j] / p->n;
+  }
+  for (int i = 0; i < p->ncar; i++) {
+    int jx = p->car_x[i], jy = p->car_y[i];
+    double w2 = p->car_w[i] * p->car_w[i];
+    fmean[jx] += m->dof_mass[jx] * w2 * (p->car_px[i] + y[jx]);
+    fmean[jy] += m->dof_mass[jy] * w2 * (p->car_py[i] + y[jy]);
   }
   return 0;
 }
 
-static void mean_stiffness(const hz_model* m, hz_data* d, const hzl_points* p, const double* y,
-                           double* yk, double* Kq) {
+/* Sample k's d f / d u into Kq with weight wt, where a carried body's u enters its q and v through
+ * the turn R(w tau) and its row is taken in the carrier's frame (mean_forces):
+ *   d q_x / d u = (c, -s), d q_y / d u = (s, c), d v_x / d u = w (-s, -c), d v_y / d u = w (c, -s),
+ *   row x of the carrier frame = c f_x + s f_y, row y = -s f_x + c f_y.
+ * car_of[j]: the carried body of DOF j, or -1. */
+static void accumulate_carried(const hz_model* m, hz_data* d, const hzl_points* p, int k,
+                               const double* yk, const int* car_of, double wt, double* Kq) {
+  int nd = m->ndof;
+  double t = p->t + p->tau0 + k * p->dtau, tau = p->tau0 + k * p->dtau;
+  for (int e = 0; e < m->nelem; e++) {
+    if (!m->elem_type[e]->jacobian) continue;
+    int adr = m->elem_locadr[e], nl = m->elem_locnum[e];
+    element_jacobian(m, d, e, t, yk);
+    for (int a = 0; a < nl; a++) {
+      if (!m->loc_forced[adr + a]) continue;
+      int ja = m->loc_dof[adr + a], ra[2], nr = 1;
+      double rc[2] = {1.0, 0.0};
+      ra[0] = ja;
+      if (car_of[ja] >= 0) {
+        int i = car_of[ja];
+        double ang = p->car_w[i] * tau, c = cos(ang), s = sin(ang);
+        int isx = ja == p->car_x[i];
+        ra[0] = p->car_x[i], ra[1] = p->car_y[i], nr = 2;
+        rc[0] = isx ? c : s, rc[1] = isx ? -s : c;
+      }
+      for (int b = 0; b < nl; b++) {
+        int jb = m->loc_dof[adr + b];
+        double kq = d->jq[a * nl + b], kv = d->jv[a * nl + b];
+        int cb[2] = {jb, 0}, nc = 1;
+        double cq[2] = {kq, 0.0};
+        if (car_of[jb] >= 0) {
+          int i = car_of[jb];
+          double w = p->car_w[i], ang = w * tau, c = cos(ang), s = sin(ang);
+          cb[0] = p->car_x[i], cb[1] = p->car_y[i], nc = 2;
+          if (jb == p->car_x[i])
+            cq[0] = c * kq - w * s * kv, cq[1] = -s * kq - w * c * kv;
+          else
+            cq[0] = s * kq + w * c * kv, cq[1] = c * kq - w * s * kv;
+        }
+        for (int r = 0; r < nr; r++)
+          for (int q = 0; q < nc; q++) Kq[(size_t)ra[r] * nd + cb[q]] += wt * rc[r] * cq[q];
+      }
+    }
+  }
+}
+
+static void mean_stiffness(const hz_model* m, hz_data* d, const hzl_points* p, const int* car_of,
+                           const double* y, double* yk, double* Kq) {
   memset(Kq, 0, (size_t)m->ndof * m->ndof * sizeof *Kq);
   for (int k = 0; k < p->n; k++) {
     hzl_point_state(m, p, k, y, yk);
-    hzl_accumulate(m, d, p->t + p->tau0 + k * p->dtau, yk, 1.0 / p->n, Kq, NULL, NULL, NULL);
+    if (p->ncar)
+      accumulate_carried(m, d, p, k, yk, car_of, 1.0 / p->n, Kq);
+    else
+      hzl_accumulate(m, d, p->t + p->tau0 + k * p->dtau, yk, 1.0 / p->n, Kq, NULL, NULL, NULL);
+  }
+  for (int i = 0; i < p->ncar; i++) { /* the centripetal term of mean_forces */
+    int jx = p->car_x[i], jy = p->car_y[i];
+    double w2 = p->car_w[i] * p->car_w[i];
+    Kq[(size_t)jx * m->ndof + jx] += m->dof_mass[jx] * w2;
+    Kq[(size_t)jy * m->ndof + jy] += m->dof_mass[jy] * w2;
   }
 }
 
@@ -233,13 +378,113 @@ static int kin_jac(N_Vector uu, N_Vector fu, SUNMatrix J, void* user, N_Vector t
   solve_ctx* c = user;
   int nd = c->m->ndof;
   set_unknowns(c, N_VGetArrayPointer(uu));
-  mean_stiffness(c->m, c->d, &c->pts, c->y, c->yk, c->Kq);
+  mean_stiffness(c->m, c->d, &c->pts, c->car_of, c->y, c->yk, c->Kq);
   for (int jc = 0; jc < c->n; jc++) {
     double* col = SUNDenseMatrix_Column(J, jc);
     for (int i = 0; i < c->n; i++) col[i] = c->Kq[(size_t)c->idx[i] * nd + c->idx[jc]];
     col[jc] -= c->shift[c->idx[jc]];
   }
   return 0;
+}
+
+/* Residual of the unknowns u: F (n), its largest entry; -1 when a force is not finite. */
+static int residual(solve_ctx* c, const double* u, double* F, double* fmax_out) {
+  set_unknowns(c, u);
+  if (mean_forces(c->m, c->d, &c->pts, c->y, c->yk, c->fmean)) return -1;
+  double fm = 0;
+  for (int i = 0; i < c->n; i++) {
+    F[i] = c->fmean[c->idx[i]];
+    if (!isfinite(F[i])) return -1;
+    fm = fmax(fm, fabs(F[i]));
+  }
+  *fmax_out = fm;
+  return 0;
+}
+
+/* Newton with an energy line search (physics.md 14.2), where KINSOL's line search stalls on the
+ * contacts' kinks: a clearance that must close before anything holds a body (a planet in its
+ * bearing), with a mechanism through the gap that carries the load; a backlash; a carried
+ * body's centripetal force.  The step p solves (S - J) p = f, S the shift; it is held within
+ * 1 mm / 1 rad.  Along it phi(l) = p . f(u + l p) is the work the forces still do: positive
+ * while the potential falls, its root the potential's minimum along p.  l = 1 is taken unless
+ * it goes past that minimum by more than half the work at the start (the first step through a
+ * clearance runs deep into the contact beyond it); then the root is bracketed and found by the
+ * Illinois rule, a force that is not finite counting as past it.  0: the largest mean force is
+ * at most tol; 1: not within max_iter; -1: out of memory. */
+static int continuation(solve_ctx* c, double* u, const double* usa, double tol, int max_iter,
+                        int* iters) {
+  int n = c->n, nd = c->m->ndof, rc = 1;
+  double* A = malloc((size_t)n * n * sizeof *A);
+  double* F = malloc((size_t)n * sizeof *F);
+  double* Ft = malloc((size_t)n * sizeof *Ft);
+  double* p = malloc((size_t)n * sizeof *p);
+  double* ut = malloc((size_t)n * sizeof *ut);
+  lapack_int* piv = malloc((size_t)n * sizeof *piv);
+  if (!A || !F || !Ft || !p || !ut || !piv) {
+    rc = -1;
+    goto out;
+  }
+  double fn = 0;
+  if (residual(c, u, F, &fn)) goto out;
+  for (int it = 0; it < max_iter && fn > tol; it++) {
+    *iters += 1;
+    set_unknowns(c, u);
+    mean_stiffness(c->m, c->d, &c->pts, c->car_of, c->y, c->yk, c->Kq);
+    int info = 1;
+    for (double sig = 1.0; info && sig < 1e13; sig *= 100.0) {
+      for (int i = 0; i < n; i++) {
+        for (int j = 0; j < n; j++) A[(size_t)i * n + j] = -c->Kq[(size_t)c->idx[i] * nd + c->idx[j]];
+        A[(size_t)i * n + i] += sig * c->shift[c->idx[i]];
+        p[i] = F[i];
+      }
+      info = LAPACKE_dgesv(LAPACK_ROW_MAJOR, n, 1, A, n, piv, p, 1);
+    }
+    if (info) break;
+    double big = 0, phi0 = 0;
+    for (int i = 0; i < n; i++) big = fmax(big, fabs(p[i]) * usa[i]);
+    double cap = big > 1e3 ? 1e3 / big : 1.0;
+    for (int i = 0; i < n; i++) phi0 += (p[i] *= cap) * F[i];
+    if (!(phi0 > 0)) break; /* not a direction the forces push along */
+    /* the bracket [lo, hi] of phi's root: phi(lo) > 0, phi(hi) < 0 (or not finite) */
+    double l = 1.0, lo = 0.0, plo = phi0, hi = 0.0, phi_hi = 0.0, ft = 0;
+    int found = 0, kept = 0; /* kept: +1 / -1 when the same end moved twice (Illinois) */
+    for (int ev = 0; ev < 60; ev++) {
+      double phi = -HUGE_VAL;
+      for (int i = 0; i < n; i++) ut[i] = u[i] + l * p[i];
+      if (!residual(c, ut, Ft, &ft)) {
+        phi = 0;
+        for (int i = 0; i < n; i++) phi += p[i] * Ft[i];
+      }
+      if (isfinite(phi) && phi >= -0.5 * phi0 && (l == 1.0 || phi <= 0.5 * phi0)) {
+        found = 1;
+        break;
+      }
+      if (phi > 0) {
+        lo = l, plo = phi;
+        if (kept == -1 && isfinite(phi_hi)) phi_hi *= 0.5;
+        kept = -1;
+      } else {
+        hi = l, phi_hi = phi;
+        if (kept == 1) plo *= 0.5;
+        kept = 1;
+      }
+      l = isfinite(phi_hi) ? lo + (hi - lo) * plo / (plo - phi_hi) : 0.5 * (lo + hi);
+      if (!(l > lo && l < hi)) l = 0.5 * (lo + hi);
+    }
+    if (!found) break;
+    for (int i = 0; i < n; i++) u[i] = ut[i], F[i] = Ft[i];
+    fn = ft;
+  }
+  if (fn <= tol) rc = 0;
+out:
+  set_unknowns(c, u);
+  free(A);
+  free(F);
+  free(Ft);
+  free(p);
+  free(ut);
+  free(piv);
+  return rc;
 }
 
 /* Names of the DOFs with the largest entries of a direction, for messages. */
@@ -266,7 +511,7 @@ static void explain_singular(solve_ctx* c, hz_error* err) {
   double* vt = malloc((size_t)n * n * sizeof *vt);
   double* sup = malloc((size_t)(n > 1 ? n : 2) * sizeof *sup);
   if (!A || !s || !vt || !sup) goto done;
-  mean_stiffness(m, c->d, &c->pts, c->y, c->yk, c->Kq);
+  mean_stiffness(m, c->d, &c->pts, c->car_of, c->y, c->yk, c->Kq);
   mean_forces(m, c->d, &c->pts, c->y, c->yk, c->fmean);
   for (int i = 0; i < n; i++)
     for (int j = 0; j < n; j++) A[(size_t)i * n + j] = c->Kq[(size_t)c->idx[i] * nd + c->idx[j]];
@@ -345,16 +590,26 @@ int hz_static_solve(const hz_model* m, hz_data* d, const hz_static_options* o, d
   c.fmean = calloc((size_t)nd, sizeof *c.fmean);
   c.Kq = calloc((size_t)nd * nd, sizeof *c.Kq);
   c.shift = calloc((size_t)nd, sizeof *c.shift);
+  c.car_of = malloc((size_t)nd * sizeof *c.car_of);
   int* held = calloc((size_t)nd, sizeof *held);
   SUNContext ctx = NULL;
   N_Vector u = NULL, us = NULL, fs = NULL;
   SUNMatrix J = NULL;
   SUNLinearSolver LS = NULL;
   void* kmem = NULL;
-  if (!c.idx || !c.y || !c.yk || !c.fmean || !c.Kq || !c.shift || !held) {
+  double* uinit = NULL; /* the unknowns at the initial state */
+  if (!c.idx || !c.y || !c.yk || !c.fmean || !c.Kq || !c.shift || !c.car_of || !held) {
     rc = hzu_error(err, HZ_ERR_MEMORY, "out of memory");
     goto done;
   }
+  if (c.pts.ncar_wanted > HZL_MAX_CARRIED) {
+    rc = hzu_error(err, HZ_ERR_INPUT,
+                   "static: %d bodies ride on carriers, the operating point handles at most %d",
+                   c.pts.ncar_wanted, HZL_MAX_CARRIED);
+    goto done;
+  }
+  for (int j = 0; j < nd; j++) c.car_of[j] = -1;
+  for (int i = 0; i < c.pts.ncar; i++) c.car_of[c.pts.car_x[i]] = c.car_of[c.pts.car_y[i]] = i;
   hz_initial_state(m, c.y);
   /* DOFs held at a prescribed speed fix the free rotation themselves: their angles stay, their
    * equations give the constraint's multiplier (the drive torque) afterwards */
@@ -391,6 +646,14 @@ int hz_static_solve(const hz_model* m, hz_data* d, const hz_static_options* o, d
     if (nheld ? !held[j] : j != c.pts.ref) c.idx[c.n++] = j;
   /* the shift: the mass times (2 pi 1 Hz)^2, far below any stiffness a machine runs on */
   for (int j = 0; j < nd; j++) c.shift[j] = m->dof_mass[j] * 4 * M_PI * M_PI;
+  /* a carried body's centripetal term m w^2 acts as a negative stiffness: where no contact holds
+   * it yet (a bearing's clearance) the Newton step would pull it inwards, away from the contact
+   * that balances it; the shift outweighs it */
+  for (int i = 0; i < c.pts.ncar; i++) {
+    double w2 = c.pts.car_w[i] * c.pts.car_w[i];
+    c.shift[c.pts.car_x[i]] += 2.0 * m->dof_mass[c.pts.car_x[i]] * w2;
+    c.shift[c.pts.car_y[i]] += 2.0 * m->dof_mass[c.pts.car_y[i]] * w2;
+  }
   if (mean_forces(m, d, &c.pts, c.y, c.yk, c.fmean)) {
     rc = hzu_error(err, HZ_ERR_SOLVER, "static: a force is not finite at the initial state");
     goto done;
@@ -428,6 +691,12 @@ int hz_static_solve(const hz_model* m, hz_data* d, const hz_static_options* o, d
     rc = hzu_error(err, HZ_ERR_SOLVER, "static: KINSOL setup failed");
     goto done;
   }
+  uinit = malloc((size_t)c.n * sizeof *uinit);
+  if (!uinit) {
+    rc = hzu_error(err, HZ_ERR_MEMORY, "out of memory");
+    goto done;
+  }
+  memcpy(uinit, ua, (size_t)c.n * sizeof *uinit);
   int nc = o->coarse_samples;
   if (nc > 0 && c.pts.n >= 4 * nc) {
     /* A coarse start: the same equations over nc configurations of the same window, at a
@@ -474,10 +743,47 @@ int hz_static_solve(const hz_model* m, hz_data* d, const hz_static_options* o, d
    * is accepted when the mean force left is at the level those steps allow */
   if (flag < 0 && flag != KIN_SYSFUNC_FAIL && resid <= 1e-7 * r.load_scale) flag = KIN_SUCCESS;
   if (flag < 0) {
+    /* Newton's line search stalled: the continuation from the start, on the coarse samples
+     * first as above, then on all of them */
+    int cflag = 0;
+    double tol = o->ftol * r.load_scale;
+    memcpy(ua, uinit, (size_t)c.n * sizeof *ua);
+    if (nc > 0 && c.pts.n >= 4 * nc) {
+      hzl_points fine = c.pts;
+      c.pts.n = nc;
+      c.pts.dtau = fine.window / nc;
+      cflag = continuation(&c, ua, usa, tol, o->max_iter, &r.continuation_iterations);
+      c.pts = fine;
+      if (cflag) memcpy(ua, uinit, (size_t)c.n * sizeof *ua);
+    }
+    if (cflag >= 0)
+      cflag = continuation(&c, ua, usa, tol, o->max_iter, &r.continuation_iterations);
+    if (cflag < 0) {
+      rc = hzu_error(err, HZ_ERR_MEMORY, "out of memory");
+      goto done;
+    }
+    set_unknowns(&c, ua);
+    if (mean_forces(m, d, &c.pts, c.y, c.yk, c.fmean)) {
+      rc = hzu_error(err, HZ_ERR_SOLVER, "static: a force is not finite after the continuation");
+      goto done;
+    }
+    r.load_scale = fmax(r.load_scale, load_scale(m, d, &c));
+    resid = 0;
+    for (int i = 0; i < c.n; i++) resid = fmax(resid, fabs(c.fmean[c.idx[i]]));
+    if (!cflag || resid <= 1e-7 * r.load_scale) flag = KIN_SUCCESS;
+  }
+  if (flag < 0) {
     explain_singular(&c, err);
-    if (!err->code)
+    if (!err->code) {
+      int worst = 0;
+      for (int i = 0; i < c.n; i++)
+        if (fabs(c.fmean[c.idx[i]]) > fabs(c.fmean[c.idx[worst]])) worst = i;
       hzu_error(err, HZ_ERR_SOLVER,
-                "static: no equilibrium found (KINSOL flag %d after %ld iterations)", flag, nni);
+                "static: no equilibrium found (KINSOL flag %d after %ld iterations, then %d "
+                "continuation steps): a mean force of %.6g is left on '%s' (load scale %.6g)",
+                flag, nni, r.continuation_iterations, c.fmean[c.idx[worst]],
+                m->dof_name[c.idx[worst]], r.load_scale);
+    }
     rc = err->code;
     goto done;
   }
@@ -537,6 +843,8 @@ done:
   free(c.fmean);
   free(c.Kq);
   free(c.shift);
+  free(c.car_of);
+  free(uinit);
   free(held);
   return rc;
 }
