@@ -167,6 +167,11 @@ int hz_cmd_campbell(int argc, char** argv) {
     return hz_cli_unload(&cm), 4;
   }
   int base_nset = cm.nset - 1;
+  /* a value where the model or its operating point fails is marked (converged = 0 in the CSV, a
+   * cross on the figure) and the diagram goes on; only a diagram with no point left fails */
+  static char failed[MAX_POINTS];
+  memset(failed, 0, sizeof failed);
+  int nfailed = 0, lastrc = 0;
   for (int i = 0; i < np && !rc; i++) {
     p[i] = a + (b - a) * i / (np - 1);
     snprintf(value, sizeof value, "%.12g", p[i]);
@@ -174,7 +179,13 @@ int hz_cmd_campbell(int argc, char** argv) {
     cm.nset = base_nset + 1;
     hz_error err = {0};
     rc = hz_cli_load(&cm, "campbell", &err);
-    if (rc) break;
+    if (rc) {
+      if (err.code) fprintf(stderr, "hertz: warning: campbell: at %s = %s: %s\n", param, value, err.msg);
+      failed[i] = 1, nfailed++, lastrc = rc, rc = 0;
+      hz_data_free(cm.data), hz_model_free(cm.model);
+      cm.data = NULL, cm.model = NULL;
+      continue;
+    }
     const hz_model* m = cm.model;
     double* y = calloc((size_t)m->nstate, sizeof *y);
     hz_modes_result r;
@@ -183,7 +194,8 @@ int hz_cmd_campbell(int argc, char** argv) {
     rc = y ? hz_cli_operating_point("campbell", &cm, -1, &po, y, NULL, &err) : 4;
     if (!rc) rc = hz_modes(m, cm.data, y, &mo, &r, &err);
     if (rc) {
-      if (err.code) fprintf(stderr, "hertz campbell: at %s = %s: %s\n", param, value, err.msg);
+      if (err.code) fprintf(stderr, "hertz: warning: campbell: at %s = %s: %s\n", param, value, err.msg);
+      failed[i] = 1, nfailed++, lastrc = rc, rc = 0;
     } else {
       for (int k = 0; k < r.nmode && k < count; k++) fm[(size_t)k * np + i] = r.freq_hz[k];
       if (r.nmode > nmode) nmode = r.nmode < count ? r.nmode : count;
@@ -197,6 +209,11 @@ int hz_cmd_campbell(int argc, char** argv) {
     cm.data = NULL, cm.model = NULL;
   }
   hz_cli_unload(&cm);
+  if (!rc && nfailed == np) {
+    fprintf(stderr, "hertz: error: campbell: no value of %s from %g to %g has an operating point\n",
+            param, a, b);
+    rc = lastrc ? lastrc : 2;
+  }
   if (rc) {
     free(p), free(fm), free(L.val);
     return rc;
@@ -234,16 +251,22 @@ int hz_cmd_campbell(int argc, char** argv) {
   fprintf(csv, "%s", param);
   for (int k = 0; k < nmode; k++) fprintf(csv, ",mode_%d", k + 1);
   for (int l = 0; l < L.n; l++) fprintf(csv, ",%s", L.name[l]);
-  fprintf(csv, "\n");
+  fprintf(csv, ",converged\n");
   for (int i = 0; i < np; i++) {
     fprintf(csv, "%.10g", p[i]);
     for (int k = 0; k < nmode; k++) fprintf(csv, ",%.10g", fm[(size_t)k * np + i]);
     for (int l = 0; l < L.n; l++) fprintf(csv, ",%.10g", L.val[(size_t)l * MAX_POINTS + i]);
-    fprintf(csv, "\n");
+    fprintf(csv, ",%d\n", !failed[i]);
   }
   fprintf(xc, "line,mode,%s,frequency_hz\n", param);
   printf("%d values of %s from %g to %g: %d modes, %d excitation lines -> %s\n", np, param, a, b,
          nmode, L.n, out);
+  if (nfailed) {
+    printf("no operating point at %d of %d values of %s (", nfailed, np, param);
+    for (int i = 0, k = 0; i < np; i++)
+      if (failed[i]) printf("%s%.10g", k++ ? ", " : "", p[i]);
+    printf("): converged = 0 in the CSV, no modes there%s\n", fig ? ", crosses on the figure" : "");
+  }
   int ncross = 0;
   double cp[16], cf[16];
   for (int l = 0; l < L.n; l++)
@@ -297,6 +320,11 @@ int hz_cmd_campbell(int argc, char** argv) {
     for (int l = 0; l < L.n; l++)
       fprintf(gp, "'%s' every ::1 using 1:%d with lines dt 2 lw 1.2 lc %d title '%s', ", out,
               nmode + l + 2, l + 1, L.name[l]);
+    if (nfailed) /* the values without an operating point: crosses on the axis */
+      fprintf(gp,
+              "'%s' every ::1 using 1:(column(%d) == 0 ? 0 : NaN) with points pt 2 ps 2 lw 2 "
+              "lc rgb '#c00000' title 'no operating point', ",
+              out, nmode + L.n + 2);
     fprintf(gp,
             "'%s' every ::1 using 3:4 with points pt 6 ps 1.5 lc rgb 'black' title 'crossings'\n",
             xout);

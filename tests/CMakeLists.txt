@@ -79,3 +79,4 @@ add_test(NAME lin_parker COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lin_parker_tes
 add_test(NAME linear_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/linear_cli_test.sh $<TARGET_FILE:hertz> ${PROJECT_SOURCE_DIR})
 hertz_test(test_tables)
 hertz_test(test_spec_build)
+add_test(NAME planetary_static COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/planetary_static_test.sh $<TARGET_FILE:hertz> ${PROJECT_SOURCE_DIR})
