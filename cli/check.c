@@ -123,6 +123,10 @@ int hz_cmd_check(int argc, char** argv) {
            "differences converge to the analytic value like h^%.2f, e.g. d %s / d %s\n",
            rep.slow, rep.slow == 1 ? "y" : "ies", rep.slow_order,
            hz_state_name(m, rep.slow_row, rn, sizeof rn), hz_state_name(m, rep.slow_col, cn, sizeof cn));
+  if (rep.one_sided)
+    printf("            %d of them where the slope jumps (a linear contact exactly at its edge, e.g. "
+           "an unloaded gear mesh): the analytic value is one side's, or the open contact's 0\n",
+           rep.one_sided);
   if (rep.missing) {
     printf("pattern     %d entries outside the declared pattern, e.g. d %s / d %s = %.3g\n",
            rep.missing, hz_state_name(m, rep.missing_row, rn, sizeof rn),

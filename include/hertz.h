@@ -372,6 +372,11 @@ typedef struct hz_jac_report {
   int slow;
   int slow_row, slow_col;
   double slow_order;
+  /* of those, entries where an element's slope jumps (a linear contact exactly at its edge: an
+   * unloaded gear mesh): its analytic share is one side's slope (the limit of its one-sided
+   * differences at h and h / 100, which agree on each side) or its open contacts' 0; counted in
+   * slow as well, with order 1 */
+  int one_sided;
 } hz_jac_report;
 int hz_jac_check(const hz_model* m, hz_data* d, double t, const double* y, hz_jac_report* rep);
 /* Which elements make up one entry (row: a velocity state, col: a displacement or velocity

@@ -64,4 +64,10 @@ else bad "campbell marking: rc $rc, converged '$conv', $(cat "$work/out" "$work/
 "$HERTZ" campbell "$S" --param brake_Nm --range 90:100:2 --out "$work/c2.csv" >/dev/null 2>"$work/err"
 [ $? -eq 2 ] && grep -q "hertz: error: campbell: no value of brake_Nm from 90 to 100 has an operating point" "$work/err" &&
   ok "campbell: no value converges -> exit 2" || bad "campbell all failed: $(head -c 300 "$work/err")"
+
+# hertz check at an unloaded mesh: the deflection is exactly 0 (the contact's kink), a slope jump
+"$HERTZ" check "$SRC/tests/models/unloaded_mesh.lua" >"$work/out" 2>"$work/err"
+[ $? -eq 0 ] && grep -q "fd check    worst relative difference 0" "$work/out" &&
+  grep -q "where the slope jumps (a linear contact exactly at its edge" "$work/out" &&
+  ok "check unloaded_mesh: $(grep -o '[0-9]* of them where the slope jumps' "$work/out")" || bad "check unloaded_mesh: $(cat "$work/out" "$work/err" | tail -4)"
 finish

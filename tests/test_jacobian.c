@@ -147,6 +147,63 @@ static void checker_at_a_kink(void) {
   hz_model_free(m);
 }
 
+/* A linear contact exactly at its edge, as an unloaded gear mesh is: f = -k q for q > 0 (one
+ * flank), -k2 q for q < 0 (the other flank, k2 = 0: none), its analytic entry the open contacts'
+ * 0 plus lin_error.  The slope jumps at q = 0, no central difference comes near either side, and
+ * the checker must accept 0 or a side's slope there, and still refuse a value that is neither
+ * (nor the two sides' mean, which central differences give): a side's slope off by 1 %, twice
+ * it, a value between the sides.  With both flanks (k2 > 0, no backlash) no difference gives the
+ * open contacts' 0: that is the slope jump, counted as a one-sided kink. */
+static double lin_error, lin_k2;
+static void lin_forces(const void* impl, const hze_eval* ev, double* f, double* g) {
+  (void)g;
+  const kink* s = impl;
+  double q = ev->q[s->a];
+  f[s->a] -= q > 0 ? 1e8 * q : lin_k2 * q;
+}
+static void lin_jacobian(const void* impl, const hze_eval* ev, hze_jac* jac) {
+  const kink* s = impl;
+  double q = ev->q[s->a];
+  jac->dfdq[0] -= (q > 0 ? 1e8 : q < 0 ? lin_k2 : 0.0) + lin_error;
+}
+static const hze_type lin_type = {.abi_version = HZE_ABI_VERSION, .name = "lin_contact",
+                                  .doc = "test", .params = bad_params, .nparam = 1,
+                                  .declare = kink_declare, .destroy = free, .forces = lin_forces,
+                                  .jacobian = lin_jacobian};
+
+static void checker_at_a_slope_jump(void) {
+  hz_error err = {0};
+  hz_model* m = one_body_with(&lin_type, "unloaded_mesh");
+  if (!m) return;
+  hz_data* d = hz_data_new(m, &err);
+  double y[2] = {0.0, 0.0};
+  hz_jac_report rep;
+  const double right[3][2] = {{0, 0}, {0, 3e7}, {1e8, 3e7}}; /* {lin_error, k2} */
+  for (int k = 0; k < 3; k++) {
+    lin_error = right[k][0], lin_k2 = right[k][1];
+    hz_jac_check(m, d, 0.0, y, &rep);
+    int jump = k == 1; /* the others match a one-sided difference at h */
+    CHECK(rep.worst_rel < 1e-8 && rep.slow == jump && rep.one_sided == jump &&
+              (!jump || (rep.slow_row == 1 && rep.slow_col == 0 && rep.slow_order == 1.0)),
+          "slope jump (k2 %g), analytic %g: worst %.3g, %d kinks, %d one-sided (want 1)", lin_k2,
+          lin_error, rep.worst_rel, rep.slow, rep.one_sided);
+    printf("  --  linear contact at its edge (k2 = %g), analytic %g: accepted (%d one-sided kink), "
+           "rel. diff %.2g\n", lin_k2, lin_error, rep.one_sided, rep.worst_rel);
+  }
+  const double wrong[3][2] = {{1.01e8, 0}, {2e8, 3e7}, {1.5e7, 3e7}};
+  for (int k = 0; k < 3; k++) {
+    lin_error = wrong[k][0], lin_k2 = wrong[k][1];
+    hz_jac_check(m, d, 0.0, y, &rep);
+    CHECK(rep.worst_rel > 1e-3 && rep.slow == 0 && rep.one_sided == 0 && rep.worst_row == 1,
+          "slope jump (k2 %g), analytic %g wrong: worst %.3g, %d kinks (want a failure)", lin_k2,
+          lin_error, rep.worst_rel, rep.slow);
+    printf("  --  linear contact at its edge (k2 = %g), analytic %g: refused, rel. diff %.2g\n",
+           lin_k2, lin_error, rep.worst_rel);
+  }
+  hz_data_free(d);
+  hz_model_free(m);
+}
+
 /* An element whose force reads, through a buffer shared between instances, the DOF of the
  * instance evaluated before it: a coupling its declaration does not show (d f_k / d q_{k-1}). */
 static double leak_q[1024];
@@ -268,6 +325,7 @@ int main(void) {
   check_model("tests/models/realism_elements.lua", 1e-5); /* slip, unbalance, misalignment, ripple, sensor */
   checker_catches_a_wrong_jacobian();
   checker_at_a_kink();
+  checker_at_a_slope_jump();
   coloured_check();
   return hzt_finish();
 }

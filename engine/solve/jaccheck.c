@@ -114,7 +114,7 @@ static void note_missing(hz_jac_report* rep, int r, int c, double fd) {
 }
 
 static int entry_by_elements(const hz_model* m, hz_data* d, double t, double* y, int row, int col,
-                             double* an, double* fd);
+                             double* an, double* fd, int* jumps);
 
 /* An entry that no difference matches may still be right where the force is not smooth: at a
  * Hertzian contact exactly at its edge (delta = 0) the force goes as delta^1.5 (a roller's as
@@ -197,10 +197,19 @@ static int probe_column(check_ws* w, int c, hz_jac_report* rep) {
     double rel = rel_diff(fd, an, w->mag[r]), rel2 = rel_diff(w->fd2[r], an, w->mag[r]);
     if (rel2 < rel) rel = rel2, fd = w->fd2[r];
     double an_e, fd_e; /* element by element, each at the difference that suits it */
-    if (rel > REPROBE_REL && !entry_by_elements(m, w->d, w->t, w->y, r, c, &an_e, &fd_e)) {
+    int jumps = 0;
+    if (rel > REPROBE_REL && !entry_by_elements(m, w->d, w->t, w->y, r, c, &an_e, &fd_e, &jumps)) {
       double rel_e = rel_diff(fd_e, an_e, w->mag[r]);
       if (fmax(fabs(fd_e), fabs(an_e)) <= w->noise) rel_e = 0.0;
-      if (rel_e < rel) rel = rel_e, fd = fd_e;
+      if (rel_e < rel) {
+        rel = rel_e, fd = fd_e;
+        if (jumps && rel <= REPROBE_REL) { /* a slope jump, the analytic entry one of its sides */
+          if (!rep->slow || 1.0 < rep->slow_order)
+            rep->slow_row = r, rep->slow_col = c, rep->slow_order = 1.0;
+          rep->slow++;
+          rep->one_sided++;
+        }
+      }
     }
     double lim, order;
     if (rel > REPROBE_REL && extrapolate(w, r, c, &have_fd0, &lim, &order)) {
@@ -360,10 +369,16 @@ static double local_force(const hz_model* m, hz_data* d, int i, double t, double
  * the finite difference that agrees with it best of six: central at four steps from h / STEP_RATIO
  * to STEP_RATIO^2 h, forward and backward at h.  One-sided differences are what a contact sitting
  * exactly on its edge (a deflection of 0, where the force has a kink) can be checked by: its
- * analytic Jacobian is one side's.  Returns 0; 1 when the element does not take part; 2 when it
- * has states or constraints, whose blocks the entry does not show alone. */
+ * analytic Jacobian is one side's.
+ * A linear contact exactly at its edge (an unloaded gear mesh: k delta on one side, 0 on the other;
+ * with no backlash each side closes one flank) has a slope that jumps there: each side's forward
+ * or backward differences at h and h / STEP_RATIO agree (the force is smooth on that side) while
+ * the two sides differ.  Then the element may give either side's slope (Richardson's limit of its
+ * one-sided differences) or the slope with its contacts open, 0, and those are candidates too,
+ * *jump set.  Returns 0; 1 when the element does not take part; 2 when it has states or
+ * constraints, whose blocks the entry does not show alone. */
 static int element_share(const hz_model* m, hz_data* d, double t, double* y, int i, int j, int col,
-                         double h, double* an, double* fd) {
+                         double h, double* an, double* fd, int* jump) {
   const hze_type* ty = m->elem_type[i];
   int k = col % m->ndof, vel = col >= m->ndof;
   int a = local_of(m, i, j, 1), b = local_of(m, i, k, 0);
@@ -397,20 +412,37 @@ static int element_share(const hz_model* m, hz_data* d, double t, double* y, int
   *fd = cand[1];
   for (int c = 0; c < nc; c++)
     if (fabs(cand[c] - *an) < fabs(*fd - *an)) *fd = cand[c];
+  *jump = 0;
+  if (fabs(*fd - *an) > REPROBE_REL * fmax(fabs(*an), fabs(*fd))) {
+    double hs = h / STEP_RATIO;
+    double fw0 = w * (local_force(m, d, i, t, y, col, hs, a) - f0) / hs;
+    double bw0 = w * (f0 - local_force(m, d, i, t, y, col, -hs, a)) / hs;
+    double fw1 = cand[nc - 2], bw1 = cand[nc - 1];
+    double big = fmax(fmax(fabs(fw0), fabs(bw0)), fmax(fabs(fw1), fabs(bw1)));
+    int smooth = fabs(fw1 - fw0) <= 1e-2 * big && fabs(bw1 - bw0) <= 1e-2 * big;
+    if (big > 0 && smooth && fabs(fw0 - bw0) > 1e-2 * big) {
+      double side[3] = {fw0 + (fw0 - fw1) / (STEP_RATIO - 1.0),
+                        bw0 + (bw0 - bw1) / (STEP_RATIO - 1.0), 0.0};
+      for (int c = 0; c < 3; c++)
+        if (fabs(side[c] - *an) < fabs(*fd - *an)) *fd = side[c], *jump = 1;
+    }
+  }
   return 0;
 }
 
 /* The entry (row, col) summed over its elements' best-agreeing differences (element_share);
  * 1 when the entry is not a force row against a DOF state, or an element of it is left out. */
 static int entry_by_elements(const hz_model* m, hz_data* d, double t, double* y, int row, int col,
-                             double* an, double* fd) {
+                             double* an, double* fd, int* jumps) {
   int nd = m->ndof;
   if (row < nd || row >= 2 * nd || col < 0 || col >= 2 * nd) return 1;
   double h = fd_step(m, y, col);
   *an = *fd = 0.0;
   for (int i = 0; i < m->nelem; i++) {
     double a1, f1;
-    int r = element_share(m, d, t, y, i, row - nd, col, h, &a1, &f1);
+    int jump = 0;
+    int r = element_share(m, d, t, y, i, row - nd, col, h, &a1, &f1, &jump);
+    *jumps += jump;
     if (r == 2) return 1; /* it couples the two but cannot be checked alone: no verdict */
     if (r) continue;
     *an += a1;
@@ -430,7 +462,8 @@ int hz_jac_blame(const hz_model* m, hz_data* d, double t, const double* y0, int 
   int count = 0;
   for (int i = 0; i < m->nelem; i++) {
     double an, fd;
-    if (element_share(m, d, t, y, i, row - nd, col, h, &an, &fd)) continue;
+    int jump = 0;
+    if (element_share(m, d, t, y, i, row - nd, col, h, &an, &fd, &jump)) continue;
     if (an == 0.0 && fd == 0.0) continue;
     fn(user, i, an, fd);
     count++;
