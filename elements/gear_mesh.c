@@ -554,7 +554,9 @@ static int check(hze_build* b) {
         return hze_fail(b, P_Z2, "a ring needs more teeth (%d) than its pinion (%d)", z, hze_int(b, P_Z1));
       continue;
     }
-    if (z < zmin)
+    /* undercut changes the tooth's root, which only the stiffness table reads: with a constant
+     * `stiffness` the count is bookkeeping (the mesh frequency) */
+    if (table && z < zmin)
       return hze_fail(b, i ? P_Z2 : P_Z1, "%d teeth are below the undercut limit %.1f for a %.1f deg pressure angle",
                       z, zmin, a0 * 180 / M_PI);
     if (!table) continue;

@@ -44,4 +44,23 @@ for N in 3 4 5; do
   /usr/bin/python3 -c "$CHECK" "$N" "the published table" 0.01 "${PUBLISHED[$N]}" <<<"$json" || fail=1
   /usr/bin/python3 -c "$CHECK" "$N" "the exact eigen-solution" 1e-4 "${EXACT[$N]}" <<<"$json" || fail=1
 done
+# Other parameter sets: a 20 deg set with its own base radii (refused before: its bookkeeping tooth
+# counts fell below the 20 deg undercut limit, which plays no part in a linear mesh given base
+# radii), a 20 deg four-planet set with stiffer meshes and a sun torsional support (no rigid
+# rotation), and a five-planet set at 22.5 deg with softer planet bearings and a stiffer carrier
+# bearing.  No published table of their frequencies was found: each is checked against the exact
+# eigen-solution of the analytical matrices (tests/reference/lin_parker_1999.py, same parameters)
+# to 1e-4, every mode and multiplicity included.
+sets=("3 pressure_angle_deg=20 rb_p=0.013 rb_s=0.03 rb_r=0.056 r_c=0.045"
+      "4 pressure_angle_deg=20 k_sp=8e8 k_rp=6e8 k_su=2e8"
+      "5 pressure_angle_deg=22.5 k_p=5e7 k_c=5e8 m_p=0.5 Ir2_p=0.45")
+for set in "${sets[@]}"; do
+  N=${set%% *}
+  args=(--set planets=$N)
+  for kv in ${set#* }; do args+=(--set "$kv"); done
+  exact=$(/usr/bin/python3 "$SRC/tests/reference/lin_parker_1999.py" $N ${set#* } | cut -d' ' -f2-) ||
+    { echo "FAIL: the exact solution for '$set'"; fail=1; continue; }
+  json=$("$HERTZ" modes "$MODEL" "${args[@]}" --json) || { echo "FAIL: hertz modes ($set) exited $?"; fail=1; continue; }
+  /usr/bin/python3 -c "$CHECK" "$N" "the exact eigen-solution, ${set#* }" 1e-4 "$exact" <<<"$json" || fail=1
+done
 exit $fail

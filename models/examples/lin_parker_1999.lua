@@ -56,7 +56,8 @@ support(sun, k_s, k_su, rb_s)
 support(ring, k_r, k_ru, rb_r)
 support(carrier, k_c, k_cu, r_c)
 
--- nominal tooth geometry, only for the element's bookkeeping: the kinematics use the base radii
+-- nominal tooth geometry, only for the element's bookkeeping (its mesh frequency): the kinematics use
+-- the base radii, and a constant-stiffness mesh does not check the count against the undercut limit
 local module = mm(3)
 local function teeth(rb) return math.max(12, math.floor(2 * rb / (module * math.cos(a0)) + 0.5)) end
 for n = 1, planets do

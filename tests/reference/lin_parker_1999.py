@@ -11,8 +11,10 @@ stiffness as the Hessian of the potential energy
   d_zn = zeta_n - x_c cos psi_n - y_c sin psi_n
   d_en = eta_n + x_c sin psi_n - y_c cos psi_n - u_c,       psi_n = 2 pi (n - 1) / N
 
-Usage: lin_parker_1999.py [N ...]   prints one line per N: the natural frequencies in Hz.
-The parameter values are the defaults of models/examples/lin_parker_1999.lua.
+Usage: lin_parker_1999.py [N ...] [NAME=VALUE ...]   prints one line per N: the natural
+frequencies in Hz above 1 mHz (the rigid rotation left out, as hertz modes counts it apart).
+The parameter values are the defaults of models/examples/lin_parker_1999.lua, NAME=VALUE
+overrides one (the model's parameter names; radii do not enter: u = r theta).
 """
 import sys
 
@@ -59,5 +61,13 @@ def frequencies(N, p=P):
 
 
 if __name__ == "__main__":
-    for N in [int(x) for x in sys.argv[1:]] or [3, 4, 5]:
-        print(N, " ".join("%.2f" % f for f in frequencies(N)))
+    p = dict(P)
+    for a in sys.argv[1:]:
+        if "=" in a:
+            k, v = a.split("=", 1)
+            if k in p:
+                p[k] = float(v)
+            elif k not in ("rb_s", "rb_r", "rb_p", "r_c", "planets"):
+                sys.exit("unknown parameter " + k)
+    for N in [int(x) for x in sys.argv[1:] if "=" not in x] or [3, 4, 5]:
+        print(N, " ".join("%.2f" % f for f in frequencies(N, p) if f > 1e-3))
