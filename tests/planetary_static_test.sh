@@ -65,6 +65,15 @@ else bad "campbell marking: rc $rc, converged '$conv', $(cat "$work/out" "$work/
 [ $? -eq 2 ] && grep -q "hertz: error: campbell: no value of brake_Nm from 90 to 100 has an operating point" "$work/err" &&
   ok "campbell: no value converges -> exit 2" || bad "campbell all failed: $(head -c 300 "$work/err")"
 
+# the static solve's work budget: refused up front, or stopped, by the count of element evaluations
+G=$SRC/models/gearbox_24dof.lua
+HERTZ_STATIC_WORK_M=1 "$HERTZ" static "$G" --samples 8192 >/dev/null 2>"$work/err"
+[ $? -eq 1 ] && grep -q "static: 8192 samples of 37 elements ask for about 1.82e+06 element evaluations, above the budget of 1e+06 (raise it with HERTZ_STATIC_WORK_M" "$work/err" &&
+  ok "static: a solve above the work budget is refused before it starts" || bad "work estimate: $(head -c 300 "$work/err")"
+HERTZ_STATIC_WORK_M=1 "$HERTZ" static "$G" --samples 4096 >/dev/null 2>"$work/err"
+[ $? -eq 2 ] && grep -q "static: no equilibrium within the work budget of 1e+06 element evaluations (4096 samples of 37 elements" "$work/err" &&
+  ok "static: a solve that spends its work budget stops" || bad "work budget: $(head -c 300 "$work/err")"
+
 # hertz check at an unloaded mesh: the deflection is exactly 0 (the contact's kink), a slope jump
 "$HERTZ" check "$SRC/tests/models/unloaded_mesh.lua" >"$work/out" 2>"$work/err"
 [ $? -eq 0 ] && grep -q "fd check    worst relative difference 0" "$work/out" &&

@@ -11,6 +11,7 @@
  * path, not the solution); steps are capped so that such a first step cannot jump far into the
  * contacts.
  */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -28,6 +29,26 @@
 
 /* configurations of the static solve's coarse start (hz_static_options.coarse_samples) */
 #define COARSE_SAMPLES 32
+
+/* The work budget of one solve: element evaluations (one element's forces or Jacobian at one
+ * sample), in millions, from HERTZ_STATIC_WORK_M (docs/security.md); about 20 s at the 4e-8 s an
+ * evaluation of the reference gearbox.  A solve is refused up front when the full samples' passes
+ * of a start that the coarse one has brought near the root (3 iterations, forces and Jacobian
+ * each) would exceed it, and stopped when the passes it makes do. */
+#define STATIC_WORK_M 500L
+#define STATIC_WORK_ENV "HERTZ_STATIC_WORK_M"
+#define STATIC_PASSES 6
+
+static double static_work_budget(void) {
+  const char* s = getenv(STATIC_WORK_ENV);
+  if (s && *s) {
+    char* end = NULL;
+    errno = 0;
+    long v = strtol(s, &end, 10);
+    if (!*end && errno == 0 && v > 0 && v <= (1L << 40)) return 1e6 * (double)v;
+  }
+  return 1e6 * (double)STATIC_WORK_M;
+}
 
 #if SUNDIALS_VERSION_MAJOR < 7
 /* KINSOL's messages stay inside: the report and err say what happened */
@@ -245,8 +266,17 @@ typedef struct solve_ctx {
   double* Kq;    /* (ndof x ndof) mean df/dq */
   double* shift; /* (ndof) mass-proportional shift of the Newton matrix */
   int* car_of;   /* (ndof) carried body of each DOF (hzl_points), -1 */
-  int failed;
+  double work, max_work; /* element evaluations so far, and the budget */
+  int failed;    /* 1: a force not finite; 2: the work budget spent */
 } solve_ctx;
+
+/* One averaging pass charged to the budget: 1 when it would exceed it (c->failed = 2). */
+static int charge(solve_ctx* c) {
+  c->work += (double)c->pts.n * c->m->nelem;
+  if (c->work <= c->max_work) return 0;
+  c->failed = 2;
+  return 1;
+}
 
 static void set_unknowns(solve_ctx* c, const double* u) {
   for (int i = 0; i < c->n; i++) c->y[c->idx[i]] = u[i];
@@ -366,6 +396,7 @@ static double load_scale(const hz_model* m, hz_data* d, solve_ctx* c) {
 
 static int kin_f(N_Vector uu, N_Vector fv, void* user) {
   solve_ctx* c = user;
+  if (c->failed == 2 || charge(c)) return -1; /* the budget: unrecoverable */
   set_unknowns(c, N_VGetArrayPointer(uu));
   if (mean_forces(c->m, c->d, &c->pts, c->y, c->yk, c->fmean)) return c->failed = 1, 1;
   double* f = N_VGetArrayPointer(fv);
@@ -377,6 +408,7 @@ static int kin_jac(N_Vector uu, N_Vector fu, SUNMatrix J, void* user, N_Vector t
   (void)fu, (void)t1, (void)t2;
   solve_ctx* c = user;
   int nd = c->m->ndof;
+  if (c->failed == 2 || charge(c)) return -1;
   set_unknowns(c, N_VGetArrayPointer(uu));
   mean_stiffness(c->m, c->d, &c->pts, c->car_of, c->y, c->yk, c->Kq);
   for (int jc = 0; jc < c->n; jc++) {
@@ -389,6 +421,7 @@ static int kin_jac(N_Vector uu, N_Vector fu, SUNMatrix J, void* user, N_Vector t
 
 /* Residual of the unknowns u: F (n), its largest entry; -1 when a force is not finite. */
 static int residual(solve_ctx* c, const double* u, double* F, double* fmax_out) {
+  if (c->failed == 2 || charge(c)) return -1;
   set_unknowns(c, u);
   if (mean_forces(c->m, c->d, &c->pts, c->y, c->yk, c->fmean)) return -1;
   double fm = 0;
@@ -428,6 +461,7 @@ static int continuation(solve_ctx* c, double* u, const double* usa, double tol, 
   if (residual(c, u, F, &fn)) goto out;
   for (int it = 0; it < max_iter && fn > tol; it++) {
     *iters += 1;
+    if (charge(c)) break;
     set_unknowns(c, u);
     mean_stiffness(c->m, c->d, &c->pts, c->car_of, c->y, c->yk, c->Kq);
     int info = 1;
@@ -661,6 +695,18 @@ int hz_static_solve(const hz_model* m, hz_data* d, const hz_static_options* o, d
   double load = fmax(load_scale(m, d, &c), 0.0);
   r.load_scale = load > 0 ? load : 1.0;
   if (c.n == 0) goto check;
+  c.max_work = static_work_budget();
+  {
+    double est = STATIC_PASSES * (double)c.pts.n * m->nelem;
+    if (est > c.max_work) {
+      rc = hzu_error(err, HZ_ERR_INPUT,
+                     "static: %d samples of %d elements ask for about %.3g element evaluations, "
+                     "above the budget of %.3g (raise it with %s, millions, or use fewer "
+                     "--samples)",
+                     c.pts.n, m->nelem, est, c.max_work, STATIC_WORK_ENV);
+      goto done;
+    }
+  }
   if (HZ_SUNCONTEXT_CREATE(&ctx)) {
     rc = hzu_error(err, HZ_ERR_MEMORY, "static: SUNContext_Create failed");
     goto done;
@@ -718,6 +764,7 @@ int hz_static_solve(const hz_model* m, hz_data* d, const hz_static_options* o, d
     KINGetNumNonlinSolvIters(kmem, &cni);
     r.coarse_iterations = (int)cni;
     c.pts = fine;
+    if (c.failed == 2) goto budget;
     if (cflag < 0 || c.failed) {
       N_VScale(1.0, u0, u);
       c.failed = 0;
@@ -730,6 +777,7 @@ int hz_static_solve(const hz_model* m, hz_data* d, const hz_static_options* o, d
   KINGetNumNonlinSolvIters(kmem, &nni);
   r.iterations = (int)nni;
   set_unknowns(&c, ua);
+  if (c.failed == 2) goto budget;
   if (c.failed) {
     rc = hzu_error(err, HZ_ERR_SOLVER, "static: a force became non-finite during the iteration");
     goto done;
@@ -758,6 +806,7 @@ int hz_static_solve(const hz_model* m, hz_data* d, const hz_static_options* o, d
     }
     if (cflag >= 0)
       cflag = continuation(&c, ua, usa, tol, o->max_iter, &r.continuation_iterations);
+    if (c.failed == 2) goto budget;
     if (cflag < 0) {
       rc = hzu_error(err, HZ_ERR_MEMORY, "out of memory");
       goto done;
@@ -828,6 +877,12 @@ check:
         if (d->jgv[k * nl + a] != 0.0 && d->jl[a * nk + k] != 0.0)
           y[m->lamadr + m->elem_conadr[e] + k] = -c.fmean[m->loc_dof[adr + a]] / d->jl[a * nk + k];
   }
+  goto done;
+budget:
+  rc = hzu_error(err, HZ_ERR_SOLVER,
+                 "static: no equilibrium within the work budget of %.3g element evaluations (%d "
+                 "samples of %d elements; raise it with %s, millions, or use fewer --samples)",
+                 c.max_work, c.pts.n, m->nelem, STATIC_WORK_ENV);
 done:
   if (rep) *rep = r;
   if (kmem) KINFree(&kmem);
