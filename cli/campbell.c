@@ -25,7 +25,9 @@ static const char* HELP =
     "characteristic frequencies of hertz freqs at that point.  Excitation lines: KEYS (default\n"
     "GMF,BPFO,BPFI,2BSF, comma-separated) of every element that reports them, harmonics 1..H\n"
     "(default 3) of GMF and 1 of the others.  CSV (default <model>_campbell.csv): the parameter,\n"
-    "mode_1..mode_M (Hz), then one column per excitation line; the crossings of every line with\n"
+    "mode_1..mode_M (Hz), then one column per excitation line, then converged (0 where the\n"
+    "model or its operating point failed at that value: no modes there, a warning, and the\n"
+    "diagram goes on; exit 2 only when every value fails); the crossings of every line with\n"
     "every mode (linear interpolation) are printed and written to FILE.crossings.csv.  --plot\n"
     "draws the diagram (modes solid, excitation lines dashed, crossings circled) up to --fmax,\n"
     "with the band LO-HI Hz (e.g. the envelope band) shaded.\n";
