@@ -27,7 +27,9 @@ static const char* HELP =
     "characteristic frequencies of hertz freqs at that point.  Excitation lines: KEYS (default\n"
     "GMF,BPFO,BPFI,2BSF, comma-separated) of every element that reports them, harmonics 1..H\n"
     "(default 3) of GMF and 1 of the others.  CSV (default <model>_campbell.csv): the parameter,\n"
-    "mode_1..mode_M (Hz), then one column per excitation line; the crossings of every line with\n"
+    "mode_1..mode_M (Hz), then one column per excitation line, then converged (0 where the\n"
+    "model or its operating point failed at that value: no modes there, a warning, and the\n"
+    "diagram goes on; exit 2 only when every value fails); the crossings of every line with\n"
     "every mode (linear interpolation) are printed and written to FILE.crossings.csv.  --plot\n"
     "draws the diagram (modes solid, excitation lines dashed, crossings circled) up to --fmax,\n"
     "with the band LO-HI Hz (e.g. the envelope band) shaded.\n";
@@ -91,12 +93,13 @@ static void put_value(FILE* f, double v) {
 static int campbell_figure(const char* fig, const char* kind, const char* model, const char* param,
                            const char* unit, const double* p, const double* fm, int np, int nmode,
                            const lines* L, double a, double b, double fcap, double band_lo,
-                           double band_hi) {
-  char dir[64], script[96], data[96], cross[96];
+                           double band_hi, const char* failed) {
+  char dir[64], script[96], data[96], cross[96], fail[96];
   if (hz_gp_tmpdir(dir, sizeof dir, "campbell")) return 3;
   snprintf(script, sizeof script, "%s/c.gp", dir);
   snprintf(data, sizeof data, "%s/c.dat", dir);
   snprintf(cross, sizeof cross, "%s/x.dat", dir);
+  snprintf(fail, sizeof fail, "%s/f.dat", dir);
   double top = fcap;
   if (!(top > 0)) {
     for (size_t k = 0; k < (size_t)nmode * np; k++)
@@ -106,7 +109,8 @@ static int campbell_figure(const char* fig, const char* kind, const char* model,
   FILE* d = fopen(data, "w");
   FILE* x = fopen(cross, "w");
   FILE* gp = fopen(script, "w");
-  int ncross = 0;
+  FILE* fl = fopen(fail, "w");
+  int ncross = 0, nfail = 0;
   const char* names[MAX_LINES];
   for (int l = 0; l < L->n; l++) names[l] = L->name[l];
   if (d && x) {
@@ -124,11 +128,15 @@ static int campbell_figure(const char* fig, const char* kind, const char* model,
         for (int c = 0; c < nc && c < 16; c++, ncross++) fprintf(x, "%.10g %.10g\n", cp[c], cf[c]);
       }
   }
+  for (int i = 0; fl && i < np; i++)
+    if (failed[i]) fprintf(fl, "%.10g 0\n", p[i]), nfail++;
   hz_fig_campbell s = {.terminal = kind, .out = fig, .data = data, .crossings = cross,
+                       .failed = fail, .nfailed = nfail,
                        .title = model, .param = param, .unit = unit, .xmin = a, .xmax = b,
                        .top = top, .npoint = np, .nmode = nmode, .nline = L->n, .ncross = ncross,
                        .line_name = names, .band_lo = band_lo, .band_hi = band_hi};
-  int bad = !d || !x || !gp || hz_fig_campbell_script(gp, &s);
+  int bad = !d || !x || !gp || !fl || hz_fig_campbell_script(gp, &s);
+  if (fl && fclose(fl)) bad = 1;
   if (d && fclose(d)) bad = 1;
   if (x && fclose(x)) bad = 1;
   if (gp && fclose(gp)) bad = 1;
@@ -237,6 +245,11 @@ int hz_cmd_campbell(int argc, char** argv) {
     return hz_cli_unload(&cm), 4;
   }
   int base_nset = cm.nset - 1;
+  /* a value where the model or its operating point fails is marked (converged = 0 in the CSV, a
+   * cross on the figure) and the diagram goes on; only a diagram with no point left fails */
+  static char failed[MAX_POINTS];
+  memset(failed, 0, sizeof failed);
+  int nfailed = 0, lastrc = 0;
   for (int i = 0; i < np && !rc; i++) {
     p[i] = a + (b - a) * i / (np - 1);
     snprintf(value, sizeof value, "%.12g", p[i]);
@@ -244,7 +257,13 @@ int hz_cmd_campbell(int argc, char** argv) {
     cm.nset = base_nset + 1;
     hz_error err = {0};
     rc = hz_cli_load(&cm, "campbell", &err);
-    if (rc) break;
+    if (rc) {
+      if (err.code) fprintf(stderr, "hertz: warning: campbell: at %s = %s: %s\n", param, value, err.msg);
+      failed[i] = 1, nfailed++, lastrc = rc, rc = 0;
+      hz_data_free(cm.data), hz_model_free(cm.model);
+      cm.data = NULL, cm.model = NULL;
+      continue;
+    }
     const hz_model* m = cm.model;
     if (!*unit) param_unit(m, param, unit, sizeof unit);
     double* y = calloc((size_t)m->nstate, sizeof *y);
@@ -254,7 +273,8 @@ int hz_cmd_campbell(int argc, char** argv) {
     rc = y ? hz_cli_operating_point("campbell", &cm, -1, &po, y, NULL, &err) : 4;
     if (!rc) rc = hz_modes(m, cm.data, y, &mo, &r, &err);
     if (rc) {
-      if (err.code) fprintf(stderr, "hertz campbell: at %s = %s: %s\n", param, value, err.msg);
+      if (err.code) fprintf(stderr, "hertz: warning: campbell: at %s = %s: %s\n", param, value, err.msg);
+      failed[i] = 1, nfailed++, lastrc = rc, rc = 0;
     } else {
       for (int k = 0; k < r.nmode && k < count; k++) fm[(size_t)k * np + i] = r.freq_hz[k];
       if (r.nmode > nmode) nmode = r.nmode < count ? r.nmode : count;
@@ -268,6 +288,11 @@ int hz_cmd_campbell(int argc, char** argv) {
     cm.data = NULL, cm.model = NULL;
   }
   hz_cli_unload(&cm);
+  if (!rc && nfailed == np) {
+    fprintf(stderr, "hertz: error: campbell: no value of %s from %g to %g has an operating point\n",
+            param, a, b);
+    rc = lastrc ? lastrc : 2;
+  }
   if (rc) {
     free(p), free(fm), free(L.val);
     return rc;
@@ -305,16 +330,22 @@ int hz_cmd_campbell(int argc, char** argv) {
   fprintf(csv, "%s", param);
   for (int k = 0; k < nmode; k++) fprintf(csv, ",mode_%d", k + 1);
   for (int l = 0; l < L.n; l++) fprintf(csv, ",%s", L.name[l]);
-  fprintf(csv, "\n");
+  fprintf(csv, ",converged\n");
   for (int i = 0; i < np; i++) {
     fprintf(csv, "%.10g", p[i]);
     for (int k = 0; k < nmode; k++) fprintf(csv, ",%.10g", fm[(size_t)k * np + i]);
     for (int l = 0; l < L.n; l++) fprintf(csv, ",%.10g", L.val[(size_t)l * MAX_POINTS + i]);
-    fprintf(csv, "\n");
+    fprintf(csv, ",%d\n", !failed[i]);
   }
   fprintf(xc, "line,mode,%s,frequency_hz\n", param);
   printf("%d values of %s from %g to %g: %d modes, %d excitation lines -> %s\n", np, param, a, b,
          nmode, L.n, out);
+  if (nfailed) {
+    printf("no operating point at %d of %d values of %s (", nfailed, np, param);
+    for (int i = 0, k = 0; i < np; i++)
+      if (failed[i]) printf("%s%.10g", k++ ? ", " : "", p[i]);
+    printf("): converged = 0 in the CSV, no modes there%s\n", fig ? ", crosses on the figure" : "");
+  }
   int ncross = 0;
   double cp[16], cf[16];
   for (int l = 0; l < L.n; l++)
@@ -336,7 +367,7 @@ int hz_cmd_campbell(int argc, char** argv) {
     return 3;
   }
   if (fig && campbell_figure(fig, kind, cm.path, param, unit, p, fm, np, nmode, &L, a, b, fcap,
-                             band_lo, band_hi))
+                             band_lo, band_hi, failed))
     return free(p), free(fm), free(L.val), 3;
   free(p);
   free(fm);

@@ -126,6 +126,12 @@ int hz_fig_campbell_script(FILE* gp, const hz_fig_campbell* s) {
     hz_gp_str(gp, s->line_name[l]);
     fputs(" noenhanced", gp);
   }
+  if (s->nfailed > 0 && s->failed) { /* crosses on the axis */
+    if (any) fputs(", ", gp);
+    hz_gp_path(gp, s->failed);
+    fputs(" using 1:2 with points pt 2 ps 2 lw 2 lc rgb '#c00000' title 'no operating point'", gp);
+    any = 1;
+  }
   if (s->ncross > 0 || !any) {
     if (any) fputs(", ", gp);
     hz_gp_path(gp, s->crossings);

@@ -36,6 +36,8 @@ typedef struct hz_fig_campbell {
   const char* out;
   const char* data;      /* rows "p mode_1..mode_nmode line_1..line_nline", "nan" where absent */
   const char* crossings; /* rows "p f" (ncross of them) */
+  const char* failed;    /* rows "p 0" (nfailed of them): the values without an operating point */
+  int nfailed;
   const char* title;     /* the model */
   const char* param;     /* the swept parameter, and its unit ("" if none) */
   const char* unit;
