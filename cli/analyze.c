@@ -61,14 +61,9 @@ int hz_cmd_analyze(int argc, char** argv) {
     if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) return fputs(HELP, stdout), 0;
     if (strcmp(a, "--channel") == 0 && i + 1 < argc) chan = argv[++i];
     else if (strcmp(a, "--band") == 0 && i + 1 < argc) {
-      if (sscanf(argv[++i], "%lf:%lf", &lo, &hi) != 2 || !(lo >= 0 && hi > lo))
-        return hz_cli_usage_error("analyze", "--band expects LO:HI in Hz, got '%s'", argv[i]);
+      if (hz_arg_band("analyze", a, argv[++i], "LO:HI", &lo, &hi)) return 1;
     } else if (strcmp(a, "--harmonics") == 0 && i + 1 < argc) {
-      char* end = NULL;
-      long h = strtol(argv[++i], &end, 10);
-      if (*end || end == argv[i] || h < 1 || h > 1000)
-        return hz_cli_usage_error("analyze", "--harmonics expects a whole number from 1 to 1000, got '%s'", argv[i]);
-      nharm = (int)h;
+      if (hz_arg_int("analyze", a, argv[++i], 1, 1000, &nharm)) return 1;
     }
     else if (strcmp(a, "--json") == 0) json = 1;
     else if (a[0] != '-' && !file) file = a;

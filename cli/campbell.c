@@ -43,7 +43,7 @@ typedef struct lines {
 } lines;
 
 static int wanted(const char* keys, const char* key) {
-  char list[256];
+  char list[1024];
   snprintf(list, sizeof list, "%s", keys);
   for (char* t = strtok(list, ","); t; t = strtok(NULL, ","))
     if (strcmp(t, key) == 0) return 1;
@@ -72,14 +72,53 @@ static void collect(void* user, const char* elem, const char* key, const char* t
   }
 }
 
+/* the frequency keys the model's elements report (what --orders may name), comma-separated */
+typedef struct known_keys {
+  char list[1024];
+} known_keys;
+
+static void known_key(void* user, const char* elem, const char* key, const char* text,
+                      double value, const char* unit) {
+  known_keys* k = user;
+  (void)elem, (void)value;
+  if (text || !unit || strcmp(unit, "Hz") != 0 || wanted(k->list, key)) return;
+  size_t n = strlen(k->list);
+  if (n + strlen(key) + 3 < sizeof k->list)
+    snprintf(k->list + n, sizeof k->list - n, "%s%s", n ? "," : "", key);
+}
+
+/* Every key of --orders is one some element of the model reports, or an error listing those. */
+static int check_orders(hz_cli_model* cm, const char* keys) {
+  hz_error err = {0};
+  int rc = hz_cli_load(cm, "campbell", &err);
+  if (rc) return rc;
+  known_keys k;
+  k.list[0] = 0;
+  hz_model_metadata(cm->model, NULL, known_key, &k);
+  hz_data_free(cm->data), hz_model_free(cm->model);
+  cm->data = NULL, cm->model = NULL;
+  char t[256];
+  for (const char* p = keys; *p;) { /* not strtok: wanted() uses it */
+    size_t n = strcspn(p, ",");
+    snprintf(t, sizeof t, "%.*s", (int)n, p);
+    p += n + (p[n] == ',');
+    if (!wanted(k.list, t)) {
+      fprintf(stderr, "hertz campbell: --orders: no element of the model reports '%s' (it has: %s)\n",
+              t, *k.list ? k.list : "none");
+      return 1;
+    }
+  }
+  return 0;
+}
+
 int hz_cmd_campbell(int argc, char** argv) {
   hz_cli_model cm;
   memset(&cm, 0, sizeof cm);
   hz_modes_options mo;
   hz_modes_options_default(&mo);
   const char *param = NULL, *out = NULL, *fig = NULL, *keys = "GMF,BPFO,BPFI,2BSF";
-  double a = 0, b = 0, fcap = 0, x, band_lo = 0, band_hi = 0;
-  int np = 0, count = 12, harmonics = 3;
+  double a = 0, b = 0, fcap = 0, band_lo = 0, band_hi = 0;
+  int np = 0, count = 12, harmonics = 3, orders_given = 0;
   for (int i = 2; i < argc; i++) {
     const char* f = argv[i];
     if (strcmp(f, "--help") == 0 || strcmp(f, "-h") == 0) return fputs(HELP, stdout), 0;
@@ -98,29 +137,19 @@ int hz_cmd_campbell(int argc, char** argv) {
       out = v;
     else if (strcmp(f, "--plot") == 0)
       fig = v;
-    else if (strcmp(f, "--orders") == 0)
-      keys = v;
-    else if (strcmp(f, "--band") == 0) {
-      if (sscanf(v, "%lf:%lf", &band_lo, &band_hi) != 2 || !(band_lo >= 0) || !(band_hi > band_lo))
-        return hz_cli_usage_error("campbell", "--band expects LO:HI in Hz, got '%s'", v);
+    else if (strcmp(f, "--orders") == 0) {
+      if (hz_arg_names("campbell", f, v)) return 1;
+      keys = v, orders_given = 1;
+    } else if (strcmp(f, "--band") == 0) {
+      if (hz_arg_band("campbell", f, v, "LO:HI", &band_lo, &band_hi)) return 1;
     } else if (strcmp(f, "--range") == 0) {
-      if (sscanf(v, "%lf:%lf:%d", &a, &b, &np) != 3 || !isfinite(a) || !isfinite(b) || a == b ||
-          np < 2 || np > MAX_POINTS)
-        return hz_cli_usage_error(
-            "campbell", "--range expects A:B:N with A != B and 2 <= N <= 2000, got '%s'", v);
-    } else if (strcmp(f, "--count") == 0 || strcmp(f, "--harmonics") == 0 ||
-               strcmp(f, "--fmax") == 0) {
-      if (hz_cli_number("campbell", f, v, &x)) return 1;
-      if (strcmp(f, "--fmax") == 0) {
-        if (!(x > 0)) return hz_cli_usage_error("campbell", "--fmax must be > 0, got %s", v);
-        fcap = x;
-      } else if (!(x >= 1 && x <= 1000)) {
-        return hz_cli_usage_error("campbell", "%s must be 1..1000", f);
-      } else if (strcmp(f, "--count") == 0) {
-        count = (int)x;
-      } else {
-        harmonics = (int)x;
-      }
+      if (hz_arg_span("campbell", f, v, MAX_POINTS, &a, &b, &np)) return 1;
+    } else if (strcmp(f, "--count") == 0) {
+      if (hz_arg_int("campbell", f, v, 1, 1000, &count)) return 1;
+    } else if (strcmp(f, "--harmonics") == 0) {
+      if (hz_arg_int("campbell", f, v, 1, 1000, &harmonics)) return 1;
+    } else if (strcmp(f, "--fmax") == 0) {
+      if (hz_arg_real("campbell", f, v, 0, HUGE_VAL, 1, &fcap)) return 1;
     } else {
       return hz_cli_usage_error("campbell", "unknown argument '%s'", f);
     }
@@ -130,6 +159,8 @@ int hz_cmd_campbell(int argc, char** argv) {
   if (!cm.path) return hz_cli_usage_error("campbell", "a model file is required%s", "");
   const char* kind = fig ? hz_cli_figure_kind("campbell", fig) : "";
   if (!kind) return 1;
+  int orc = orders_given ? check_orders(&cm, keys) : 0;
+  if (orc) return hz_cli_unload(&cm), orc;
   mo.count = count;
   char defout[512], xout[600];
   if (!out) {

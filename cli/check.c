@@ -1,6 +1,7 @@
 /*
  * check.c — `hertz check MODEL.lua`: sizes, sparsity, analytic vs finite-difference Jacobian.
  */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -37,15 +38,14 @@ int hz_cmd_check(int argc, char** argv) {
       return fputs(CHECK_HELP, stdout), 0;
     if (strcmp(argv[i], "--at") == 0) {
       if (i + 1 >= argc) return hz_cli_usage_error("check", "--at needs a time in s%s", "");
-      if (hz_cli_number("check", "--at", argv[++i], &at)) return 1;
-      if (!(at >= 0)) return hz_cli_usage_error("check", "--at must be >= 0, got %s", argv[i]);
+      if (hz_arg_real("check", "--at", argv[++i], 0, HUGE_VAL, 0, &at)) return 1;
       continue;
     }
     int r = hz_cli_model_flag(&cm, "check", argc, argv, &i);
     if (r < 0) return 1;
     if (r) continue;
     if (strcmp(argv[i], "--tol") == 0 && i + 1 < argc) {
-      if (hz_cli_number("check", "--tol", argv[++i], &tol)) return 1;
+      if (hz_arg_real("check", "--tol", argv[++i], 0, HUGE_VAL, 1, &tol)) return 1;
     } else {
       return hz_cli_usage_error("check", "unknown argument '%s'", argv[i]);
     }

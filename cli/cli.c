@@ -29,18 +29,6 @@ int hz_cli_usage_error(const char* cmd, const char* fmt, const char* arg) {
   return 1;
 }
 
-int hz_cli_number(const char* cmd, const char* flag, const char* s, double* out) {
-  char* end = NULL;
-  errno = 0;
-  double v = strtod(s, &end);
-  if (!s || end == s || *end || errno == ERANGE || !isfinite(v)) {
-    fprintf(stderr, "hertz %s: %s expects a number, got '%s'\n", cmd, flag, s ? s : "");
-    return 1;
-  }
-  *out = v;
-  return 0;
-}
-
 /* --set NAME=VALUE; the strings stay owned by argv */
 int hz_cli_add_set(hz_cli_model* cm, const char* cmd, char* arg) {
   char* eq = arg ? strchr(arg, '=') : NULL;

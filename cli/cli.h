@@ -19,7 +19,34 @@ typedef struct hz_cli_model {
 
 int hz_cli_fail(const hz_error* err);
 int hz_cli_usage_error(const char* cmd, const char* fmt, const char* arg);
+
+/* The numbers of the command line (cli/args.c): each parses the whole argument, prints
+ * "hertz CMD: FLAG expects WHAT, got 'S'" and returns 1 when it is not what the flag takes.
+ * Numbers are digits, sign, point and exponent only (no "nan", "inf", hex, spaces or trailing
+ * text); counts are numbers without a fraction ("1e3" is one, "2.5" is not). */
+int hz_arg_bad(const char* cmd, const char* flag, const char* what, const char* got);
+/* any finite number */
 int hz_cli_number(const char* cmd, const char* flag, const char* s, double* out);
+/* lo <= x <= hi (lo < x with open_lo); +-HUGE_VAL for no bound */
+int hz_arg_real(const char* cmd, const char* flag, const char* s, double lo, double hi,
+                int open_lo, double* out);
+/* a whole number lo..hi */
+int hz_arg_count(const char* cmd, const char* flag, const char* s, long lo, long hi, long* out);
+int hz_arg_int(const char* cmd, const char* flag, const char* s, int lo, int hi, int* out);
+/* form "LO:HI" (or "A:B"): two numbers, 0 <= lo < hi, in Hz */
+int hz_arg_band(const char* cmd, const char* flag, const char* s, const char* form, double* lo,
+                double* hi);
+/* A:B:N: finite a != b, n a whole number 2..nmax */
+int hz_arg_span(const char* cmd, const char* flag, const char* s, long nmax, double* a, double* b,
+                int* n);
+/* I/N: whole numbers 0 <= index < count */
+int hz_arg_shard(const char* cmd, const char* flag, const char* s, long* index, long* count);
+/* --jobs (sweep) at most this many threads */
+#define HZ_CLI_MAX_JOBS 4096
+/* "static" (-1) or a time >= 0, s */
+int hz_arg_at(const char* cmd, const char* flag, const char* s, double* at);
+/* a comma-separated list of names (letters, digits, '_', '.'), none empty */
+int hz_arg_names(const char* cmd, const char* flag, const char* s);
 int hz_cli_add_set(hz_cli_model* cm, const char* cmd, char* arg);
 /* printf into a new string (malloc'ed), or NULL out of memory. */
 char* hz_cli_printf(const char* fmt, ...) __attribute__((format(printf, 1, 2)));

@@ -42,8 +42,7 @@ int hz_cmd_compare(int argc, char** argv) {
     }
     if (strcmp(a, "--channel") == 0 && i + 1 < argc) chan = argv[++i];
     else if (strcmp(a, "--band") == 0 && i + 1 < argc) {
-      if (sscanf(argv[++i], "%lf:%lf", &lo, &hi) != 2 || !(hi > lo))
-        return hz_cli_usage_error("compare", "--band expects LO:HI, got '%s'", argv[i]);
+      if (hz_arg_band("compare", a, argv[++i], "LO:HI", &lo, &hi)) return 1;
     } else if (a[0] != '-' && nf < 2) files[nf++] = a;
     else return hz_cli_usage_error("compare", "unknown argument '%s'", a);
   }

@@ -29,7 +29,7 @@ int hz_cmd_frf(int argc, char** argv) {
   hz_modes_options mo;
   hz_modes_options_default(&mo);
   const char *in_name = NULL, *out_name = NULL, *out = NULL, *fig = NULL;
-  double lo = 1, hi = 10000, at = -1, x;
+  double lo = 1, hi = 10000, at = -1;
   int np = 2000;
   for (int i = 2; i < argc; i++) {
     const char* a = argv[i];
@@ -52,18 +52,11 @@ int hz_cmd_frf(int argc, char** argv) {
     else if (strcmp(a, "--plot") == 0)
       fig = v;
     else if (strcmp(a, "--range") == 0) {
-      if (sscanf(v, "%lf:%lf", &lo, &hi) != 2 || !(lo >= 0) || !(hi > lo) || !isfinite(hi))
-        return hz_cli_usage_error("frf", "--range expects A:B with 0 <= A < B (Hz), got '%s'", v);
+      if (hz_arg_band("frf", a, v, "A:B", &lo, &hi)) return 1;
     } else if (strcmp(a, "--points") == 0) {
-      if (hz_cli_number("frf", a, v, &x)) return 1;
-      if (!(x >= 2 && x <= 1e6))
-        return hz_cli_usage_error("frf", "--points must be 2..1e6, got %s", v);
-      np = (int)x;
+      if (hz_arg_int("frf", a, v, 2, 1000000, &np)) return 1;
     } else if (strcmp(a, "--at") == 0) {
-      if (strcmp(v, "static") == 0)
-        at = -1;
-      else if (hz_cli_number("frf", a, v, &at) || !(at >= 0))
-        return hz_cli_usage_error("frf", "--at must be static or a time >= 0, got %s", v);
+      if (hz_arg_at("frf", a, v, &at)) return 1;
     } else {
       return hz_cli_usage_error("frf", "unknown argument '%s'", a);
     }

@@ -10,6 +10,8 @@
 #include "cli.h"
 #include "hertz_linear.h"
 
+/* |--mesh-angle| at most this, degrees (Python's mesh_angle_deg too) */
+#define HZ_CLI_MAX_ANGLE_DEG 3.6e8
 /* --mesh-angle DEG, --samples N.  Returns 1 if consumed, 0 if not ours, -1 on error. */
 int hz_cli_point_flag(const char* cmd, int argc, char** argv, int* i, hz_point_options* o);
 /* Index of the DOF called name, or -1 with a message on stderr. */

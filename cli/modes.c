@@ -62,22 +62,13 @@ int hz_cmd_modes(int argc, char** argv) {
     } else if (strcmp(a, "--at") == 0) {
       if (i + 1 >= argc)
         return hz_cli_usage_error("modes", "--at needs static or a time in s%s", "");
-      if (strcmp(argv[++i], "static") == 0)
-        at = -1;
-      else if (hz_cli_number("modes", "--at", argv[i], &at))
-        return 1;
-      else if (!(at >= 0))
-        return hz_cli_usage_error("modes", "--at must be static or a time >= 0, got %s", argv[i]);
+      if (hz_arg_at("modes", "--at", argv[++i], &at)) return 1;
     } else if (strcmp(a, "--count") == 0 || strcmp(a, "--cluster-tol") == 0) {
       if (i + 1 >= argc) return hz_cli_usage_error("modes", "%s needs a value", a);
-      if (hz_cli_number("modes", a, argv[++i], &x)) return 1;
       if (strcmp(a, "--count") == 0) {
-        if (!(x >= 1 && x <= 1e6))
-          return hz_cli_usage_error("modes", "--count must be >= 1, got %s", argv[i]);
-        mo.count = (int)x;
+        if (hz_arg_int("modes", a, argv[++i], 1, 1000000, &mo.count)) return 1;
       } else {
-        if (!(x >= 0 && x < 1))
-          return hz_cli_usage_error("modes", "--cluster-tol must be in [0, 1), got %s", argv[i]);
+        if (hz_arg_real("modes", a, argv[++i], 0, 0.5, 0, &x)) return 1;
         mo.cluster_tol = x;
       }
     } else {

@@ -97,13 +97,17 @@ int hz_cmd_plot(int argc, char** argv) {
     else if (strcmp(a, "--out") == 0 && v) out = argv[++i];
     else if (strcmp(a, "--trend") == 0 && v) trend = argv[++i];
     else if (strcmp(a, "--at") == 0 && v) at = argv[++i];
-    else if (strcmp(a, "--marks") == 0 && v) keys = argv[++i];
-    else if (strcmp(a, "--harmonic") == 0 && v) harmonic = atoi(argv[++i]);
-    else if (strcmp(a, "--fmax") == 0 && v) fmax_hz = atof(argv[++i]);
-    else if (strcmp(a, "--tmax") == 0 && v) tmax = atof(argv[++i]);
-    else if (strcmp(a, "--band") == 0 && v) {
-      if (sscanf(argv[++i], "%lf:%lf", &lo, &hi) != 2 || !(hi > lo))
-        return hz_cli_usage_error("plot", "--band expects LO:HI, got '%s'", argv[i]);
+    else if (strcmp(a, "--marks") == 0 && v) {
+      if (hz_arg_names("plot", a, v)) return 1;
+      keys = argv[++i];
+    } else if (strcmp(a, "--harmonic") == 0 && v) {
+      if (hz_arg_int("plot", a, argv[++i], 1, 1000, &harmonic)) return 1;
+    } else if (strcmp(a, "--fmax") == 0 && v) {
+      if (hz_arg_real("plot", a, argv[++i], 0, HUGE_VAL, 1, &fmax_hz)) return 1;
+    } else if (strcmp(a, "--tmax") == 0 && v) {
+      if (hz_arg_real("plot", a, argv[++i], 0, HUGE_VAL, 1, &tmax)) return 1;
+    } else if (strcmp(a, "--band") == 0 && v) {
+      if (hz_arg_band("plot", a, argv[++i], "LO:HI", &lo, &hi)) return 1;
     } else if (a[0] != '-' && nf < MAX_FILES) files[nf++] = a;
     else return hz_cli_usage_error("plot", "unknown argument '%s'", a);
   }

@@ -57,15 +57,14 @@ static int parse_solver_flags(const char* cmd, int argc, char** argv, int* i, hz
   if (strcmp(a, "--t-end") == 0 || strcmp(a, "--settle") == 0 || strcmp(a, "--fs") == 0 ||
       strcmp(a, "--rtol") == 0 || strcmp(a, "--max-steps") == 0) {
     if (!v) return hz_cli_usage_error(cmd, "%s needs a value", a);
-    if (hz_cli_number(cmd, a, v, &x)) return 1;
     ++*i;
+    if (strcmp(a, "--max-steps") == 0) return hz_arg_count(cmd, a, v, 1, 1L << 53, &o->max_steps);
+    /* the ranges of these are the engine's (hz_run), with its messages */
+    if (hz_cli_number(cmd, a, v, &x)) return 1;
     if (strcmp(a, "--t-end") == 0) o->t_end = x;
     else if (strcmp(a, "--settle") == 0) o->settle = x;
     else if (strcmp(a, "--fs") == 0) o->fs = x;
-    else if (strcmp(a, "--rtol") == 0) o->rtol = x;
-    else if (!(x >= 1 && x <= 0x1p53) || x != floor(x))
-      return hz_cli_usage_error(cmd, "--max-steps must be a whole number >= 1, got '%s'", v);
-    else o->max_steps = (long)x;
+    else o->rtol = x;
     return 0;
   }
   if (strcmp(a, "--solver") == 0) {
@@ -212,16 +211,17 @@ int hz_cmd_run(int argc, char** argv) {
       quiet = 1;
     } else if (strcmp(a, "--noise-rms") == 0 || strcmp(a, "--seed") == 0 || strcmp(a, "--adc-bits") == 0 ||
                strcmp(a, "--adc-range") == 0) {
-      double x;
       if (i + 1 >= argc) return hz_cli_usage_error("run", "%s needs a value", a);
-      if (hz_cli_number("run", a, argv[++i], &x)) return 1;
-      if (x < 0 || (strcmp(a, "--adc-bits") == 0 && (x != floor(x) || x < 1 || x > 32)) ||
-          (strcmp(a, "--seed") == 0 && (x != floor(x) || x > 0x1p53)))
-        return hz_cli_usage_error("run", "bad value for %s", a);
-      if (a[2] == 'n') meas.noise_rms = x;
-      else if (a[2] == 's') meas_seed = x, seed_given = 1;
-      else if (a[6] == 'b') meas.bits = (int)x;
-      else meas.range = x;
+      const char* v = argv[++i];
+      long seed;
+      if (strcmp(a, "--seed") == 0) {
+        if (hz_arg_count("run", a, v, 0, 1L << 53, &seed)) return 1;
+        meas_seed = (double)seed, seed_given = 1;
+      } else if (strcmp(a, "--adc-bits") == 0) {
+        if (hz_arg_int("run", a, v, 1, 32, &meas.bits)) return 1;
+      } else if (hz_arg_real("run", a, v, 0, HUGE_VAL, 0, a[2] == 'n' ? &meas.noise_rms : &meas.range)) {
+        return 1;
+      }
     } else if (strcmp(a, "--noise-channel") == 0) {
       if (i + 1 >= argc) return hz_cli_usage_error("run", "%s needs a channel name", a);
       noise_chan = argv[++i];

@@ -14,14 +14,14 @@ int hz_cli_point_flag(const char* cmd, int argc, char** argv, int* i, hz_point_o
   double x;
   if (strcmp(a, "--mesh-angle") == 0 || strcmp(a, "--samples") == 0) {
     if (*i + 1 >= argc) return hz_cli_usage_error(cmd, "%s needs a value", a), -1;
-    if (hz_cli_number(cmd, a, argv[++*i], &x)) return -1;
+    const char* v = argv[++*i];
     if (strcmp(a, "--mesh-angle") == 0) {
+      /* degrees of the drive; beyond a million turns the angle has lost its meaning */
+      if (hz_arg_real(cmd, a, v, -HZ_CLI_MAX_ANGLE_DEG, HZ_CLI_MAX_ANGLE_DEG, 0, &x)) return -1;
       o->frozen = 1;
       o->angle = x * M_PI / 180.0;
-    } else {
-      if (!(x >= 1 && x <= 1e6))
-        return hz_cli_usage_error(cmd, "--samples must be 1..1e6, got %s", argv[*i]), -1;
-      o->samples = (int)x;
+    } else if (hz_arg_int(cmd, a, v, 1, 1000000, &o->samples)) {
+      return -1;
     }
     return 1;
   }

@@ -179,12 +179,9 @@ int hz_cmd_sweep(int argc, char** argv) {
     else if (strcmp(a, "--merge") == 0 && v)
       merge = argv[++i];
     else if (strcmp(a, "--jobs") == 0 && v) {
-      jobs = atol(argv[++i]);
-      if (jobs < 1) return hz_cli_usage_error("sweep", "--jobs must be >= 1, got '%s'", argv[i]);
+      if (hz_arg_count("sweep", a, argv[++i], 1, HZ_CLI_MAX_JOBS, &jobs)) return 1;
     } else if (strcmp(a, "--shard") == 0 && v) {
-      if (sscanf(argv[++i], "%ld/%ld", &si, &sn) != 2 || sn < 1 || si < 0 || si >= sn)
-        return hz_cli_usage_error("sweep", "--shard expects I/N with 0 <= I < N, got '%s'",
-                                  argv[i]);
+      if (hz_arg_shard("sweep", a, argv[++i], &si, &sn)) return 1;
     } else if (strcmp(a, "--dry-run") == 0)
       dry = 1;
     else if (a[0] != '-' && !file)

@@ -63,7 +63,7 @@ expect "--fs -5" 1 "fs must be > 0 Hz, got -5" -- run "$M" --fs -5 $O
 expect "--t-end -1" 1 "t_end must be > 0 s, got -1" -- run "$M" --t-end -1 $O
 expect "--settle -1" 1 "settle must be >= 0 s, got -1" -- run "$M" --settle -1 $O
 expect "--rtol -1" 1 "rtol must be in (0, 1), got -1" -- run "$M" --rtol -1 $O
-expect "--max-steps 1e300" 1 "--max-steps must be a whole number >= 1, got '1e300'" -- run "$M" --max-steps 1e300 $O
+expect "--max-steps 1e300" 1 "--max-steps expects a whole number >= 1, got '1e300'" -- run "$M" --max-steps 1e300 $O
 expect "no sample at all" 1 "t_end 1e-09 s at fs 2000 Hz gives no sample" -- run "$M" --t-end 1e-9 $O
 expect "settle of 10^12 intervals" 1 "settle 1e+06 s at fs 1e+06 Hz is 1e+12 output intervals" -- run "$M" --settle 1e6 --fs 1e6 --t-end 1e-3 $O
 expect "output limit lowered" 1 "above the limit of 1 MiB (raise it with HERTZ_MAX_OUTPUT_MB)" HERTZ_MAX_OUTPUT_MB=1 -- run "$M" --t-end 100 $O

@@ -21,7 +21,7 @@ expect() {
 expect 2 "no equilibrium: 'free.x' can move freely" -- static "$M/free_body.lua"
 expect 2 "drive and load do not balance" -- static "$M/unbalanced_drive.lua"
 expect 2 "no equilibrium" -- modes "$M/free_body.lua"
-expect 1 "--count must be >= 1" -- modes "$T" --count 0
+expect 1 "--count expects a whole number from 1 to 1000000, got '0'" -- modes "$T" --count 0
 expect 1 "--range expects A:B:N" -- campbell "$T" --param k --range 1:2
 expect 1 "no DOF named 'm3.x'" -- frf "$T" --input m3.x --output m2.x
 expect 1 "--start must be static or initial" -- run "$T" --start later

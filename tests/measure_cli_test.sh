@@ -45,7 +45,7 @@ set -e
 set +e
 msg=$(run --adc-bits 40 --out "$d/x.csv" 2>&1); rc=$?
 set -e
-[ $rc -eq 1 ] && [[ $msg == *"bad value for --adc-bits"* ]] || { echo "FAIL: rc $rc: $msg"; exit 1; }
+[ $rc -eq 1 ] && [[ $msg == *"--adc-bits expects a whole number from 1 to 32, got '40'"* ]] || { echo "FAIL: rc $rc: $msg"; exit 1; }
 set +e
 msg=$(run --adc-bits 12 --out "$d/x.csv" 2>&1); rc=$?
 set -e
