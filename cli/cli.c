@@ -9,17 +9,48 @@
 #include <stdarg.h>
 #include <math.h>
 #include <pthread.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cli.h"
 #include "hertz.h"
 #include "hertz_io.h"
+#include "hertz_linear.h"
 
 int hz_cli_fail(const hz_error* err) {
   fprintf(stderr, "hertz: error: %s\n", err->msg);
+  if (err->code == HZ_ERR_CANCELLED) return 130; /* as a shell reports SIGINT */
   return err->code ? err->code : 1;
+}
+
+/* Ctrl-C in the linear analyses: the first SIGINT (or SIGTERM) asks the analysis to stop at its
+ * next step (hz_linear_set_cancel), which it reports as an error; a second one ends the process
+ * as usual. */
+static volatile sig_atomic_t interrupted;
+
+static void on_interrupt(int sig) {
+  static const char msg[] = "\nhertz: stopping at the next step (again to kill)\n";
+  interrupted = 1;
+  signal(sig, SIG_DFL);
+  ssize_t w = write(2, msg, sizeof msg - 1);
+  (void)w;
+}
+
+static int interrupt_requested(void* user) {
+  (void)user;
+  return interrupted != 0;
+}
+
+static void cancel_on_interrupt(void) {
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_interrupt;
+  sigaction(SIGINT, &sa, NULL);
+  sigaction(SIGTERM, &sa, NULL);
+  hz_linear_set_cancel(interrupt_requested, NULL);
 }
 
 int hz_cli_usage_error(const char* cmd, const char* fmt, const char* arg) {
@@ -247,6 +278,9 @@ int main(int argc, char** argv) {
   if (strcmp(argv[1], "--version") == 0) return puts("hertz " HZ_VERSION), 0;
   hz_set_warning_hook(print_warning, NULL);
   hz_set_print_hook(print_model_line, NULL);
+  static const char* const linear[] = {"static", "modes", "frf", "campbell"};
+  for (size_t i = 0; i < sizeof linear / sizeof *linear; i++)
+    if (strcmp(argv[1], linear[i]) == 0) cancel_on_interrupt();
   for (size_t i = 0; i < sizeof COMMANDS / sizeof *COMMANDS; i++)
     if (strcmp(argv[1], COMMANDS[i].name) == 0) return COMMANDS[i].fn(argc, argv);
   fprintf(stderr, "hertz: unknown command '%s' (see 'hertz --help')\n", argv[1]);

@@ -97,7 +97,12 @@ int hz_cmd_frf(int argc, char** argv) {
   rc = hz_cli_operating_point("frf", &cm, at, &mo.point, y, NULL, &err);
   if (!rc) rc = hz_linearize(m, cm.data, y, &mo.point, &lin, &err);
   if (!rc) rc = hz_frf(m, &lin, din, dout, f, np, re, im, &err);
-  if (!rc) rc = hz_modes_of(m, &lin, &mo, &r, &err);
+  /* the natural frequencies only mark the figure: a model too big for the eigen-solve still
+   * gets its response */
+  if (!rc && fig && hz_modes_of(m, &lin, &mo, &r, &err)) {
+    if (err.code == HZ_ERR_CANCELLED) rc = err.code;
+    else fprintf(stderr, "hertz frf: warning: natural frequencies not marked: %s\n", err.msg);
+  }
   if (rc) {
     rc = hz_cli_fail(&err);
     goto done;

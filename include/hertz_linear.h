@@ -150,11 +150,31 @@ int hz_modes_of(const hz_model* m, const hz_linearization* lin, const hz_modes_o
                 hz_modes_result* r, hz_error* err);
 void hz_modes_free(hz_modes_result* r);
 
+/* ---- cost and cancelling ------------------------------------------------------------------ */
+
+/* The work of a linear analysis is bounded (HERTZ_MAX_LINEAR_GFLOP, docs/security.md): the
+ * dense eigen-solve of hz_modes is estimated before it starts (about 10 n^3 floating-point
+ * operations for the symmetric problem, 200 n^3 for the damped state-space one) and an FRF from
+ * its first sparse factorisation times the number of frequencies; above the budget they fail
+ * with HZ_ERR_INPUT and a message saying how to raise it.
+ *
+ * Cancelling: the analyses (hz_linearize, hz_modes, hz_frf) call the calling thread's cancel
+ * check between their steps (every sample of the averaging, before the eigen-solve, every
+ * frequency) and stop with HZ_ERR_CANCELLED when it returns non-zero.  The check is per thread:
+ * set it in the thread that runs the analysis; NULL removes it.  A single LAPACK call is not
+ * interrupted: the budget bounds it. */
+#ifndef HZ_ERR_CANCELLED
+#define HZ_ERR_CANCELLED 5 /* as hertz_dataset.h */
+#endif
+typedef int (*hz_cancel_fn)(void* user);
+void hz_linear_set_cancel(hz_cancel_fn fn, void* user);
+
 /* ---- frequency response ------------------------------------------------------------------ */
 
 /* Receptance-based accelerance: for each frequency f_hz[k] (Hz), x solves
  * (K - w^2 M + i w C) x = e_in (a unit force or moment on DOF `in`), and the response at DOF
- * `out` is the acceleration -w^2 x_out (m/s^2 per N, or rad/s^2 per N*m).  re, im: (nf). */
+ * `out` is the acceleration -w^2 x_out (m/s^2 per N, or rad/s^2 per N*m).  re, im: (nf).
+ * Sparse LU (KLU) per frequency; bounded and cancellable as above. */
 int hz_frf(const hz_model* m, const hz_linearization* lin, int in, int out, const double* f_hz,
            int nf, double* re, double* im, hz_error* err);
 

@@ -8,6 +8,7 @@ function(hertz_test name)
 endfunction()
 
 hertz_test(test_linear)
+hertz_test(test_linear_budget)
 hertz_test(test_analysis)
 hertz_test(test_sweep_axes)
 hertz_test(test_metadata)

@@ -35,4 +35,10 @@ void hzl_accumulate(const hz_model* m, hz_data* d, double t, const double* y, do
  * or -1 with err set for a constraint that couples several DOFs. */
 int hzl_held_dofs(const hz_model* m, hz_data* d, const double* y, int* held, hz_error* err);
 
+/* The calling thread's cancel check (hz_linear_set_cancel): non-zero to stop. */
+int hzl_cancelled(void);
+/* Estimated floating-point operations of the dense eigen-solve of n DOFs (symmetric: the
+ * generalized n x n problem; else the 2n x 2n state-space one), both with eigenvectors. */
+double hzl_modes_flops(int n, int symmetric);
+
 #endif

@@ -19,6 +19,24 @@
 
 #include "linear_internal.h"
 
+/* the cancel check of each thread (hz_linear_set_cancel) */
+static _Thread_local hz_cancel_fn cancel_fn;
+static _Thread_local void* cancel_user;
+
+void hz_linear_set_cancel(hz_cancel_fn fn, void* user) {
+  cancel_fn = fn;
+  cancel_user = user;
+}
+
+int hzl_cancelled(void) { return cancel_fn && cancel_fn(cancel_user); }
+
+double hzl_modes_flops(int n, int symmetric) {
+  /* dsygvd: Cholesky n^3/3, reduction to standard form 2n^3, divide and conquer with vectors
+   * ~ 4n^3, back-transformation n^3; dgeev on N = 2n with right vectors ~ 25 N^3 */
+  double x = (double)n;
+  return symmetric ? 10.0 * x * x * x : 25.0 * 8.0 * x * x * x;
+}
+
 void hz_modes_options_default(hz_modes_options* o) {
   memset(o, 0, sizeof *o);
   o->point.samples = 1024;
@@ -88,6 +106,10 @@ int hz_linearize(const hz_model* m, hz_data* d, const double* y, const hz_point_
   hzl_points_setup(m, o, &p);
   if (o->frozen && !o->angle) p.tau0 = 0; /* exactly at y */
   for (int k = 0; k < p.n; k++) {
+    if (hzl_cancelled()) {
+      rc = hzu_error(err, HZ_ERR_CANCELLED, "linearisation: cancelled (sample %d of %d)", k, p.n);
+      goto done;
+    }
     if (o->frozen) {
       memcpy(yk, y, (size_t)m->nstate * sizeof *yk);
       if (p.tau0 != 0) hzl_point_state(m, &p, k, y, yk);
@@ -211,6 +233,21 @@ int hz_modes_of(const hz_model* m, const hz_linearization* lin, const hz_modes_o
   }
   int symmetric = cscale == 0 && asym <= 1e-12 * kscale;
   r->method = symmetric ? HZ_MODES_SYMMETRIC : HZ_MODES_STATE_SPACE;
+  /* the dense eigen-solve is one LAPACK call: bound its work before it starts */
+  double gflop = hzl_modes_flops(n, symmetric) / 1e9;
+  double budget = (double)hzu_limit(HZU_LIM_LINEAR_GFLOP);
+  if (gflop > budget) {
+    rc = hzu_error(err, HZ_ERR_INPUT,
+                   "modes: the %s eigenproblem of %d DOFs costs about %.3g GFLOP, above the "
+                   "limit of %.0f GFLOP (raise it with %s)",
+                   symmetric ? "symmetric" : "damped state-space", n, gflop, budget,
+                   hzu_limit_env(HZU_LIM_LINEAR_GFLOP));
+    goto done;
+  }
+  if (hzl_cancelled()) {
+    rc = hzu_error(err, HZ_ERR_CANCELLED, "modes: cancelled");
+    goto done;
+  }
   double wrigid = 2 * M_PI * o->rigid_hz;
   int nroot = 0, ncol;
   if (symmetric) {

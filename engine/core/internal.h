@@ -50,6 +50,7 @@ typedef enum hzu_limit_id {
   HZU_LIM_DATA_MB,       /* size of a data file read back */
   HZU_LIM_DENSE_MB,      /* the dense linear solver's matrix */
   HZU_LIM_MODEL_MB,      /* what compiling one model allocates: pattern, slots, element tables */
+  HZU_LIM_LINEAR_GFLOP,  /* estimated work of one linear analysis (dense eigen-solve, FRF) */
   HZU_NLIMIT
 } hzu_limit_id;
 long hzu_limit(hzu_limit_id id);

@@ -61,6 +61,7 @@ static const limit_def LIMITS[HZU_NLIMIT] = {
     [HZU_LIM_DATA_MB] = {"HERTZ_MAX_DATA_MB", 4096, 1L << 40},
     [HZU_LIM_DENSE_MB] = {"HERTZ_MAX_DENSE_MB", 2048, 1L << 40},
     [HZU_LIM_MODEL_MB] = {"HERTZ_MAX_MODEL_MB", 4096, 1L << 40},
+    [HZU_LIM_LINEAR_GFLOP] = {"HERTZ_MAX_LINEAR_GFLOP", 300, 1L << 40},
 };
 
 long hzu_limit(hzu_limit_id id) {
