@@ -10,11 +10,17 @@ from typing import Any, Dict, Iterable, Iterator, List, Mapping, NamedTuple, Opt
 import numpy as np
 
 from . import _core
+from ._args import check_bool, check_int, check_mapping, check_path, check_real, check_seq, check_str
 from ._core import ModelError
 
 PathLike = Union[str, "os.PathLike[str]"]
 
 ATOL_KINDS = ("displacement", "angle", "velocity", "angular_velocity", "multiplier")
+#: |mesh_angle_deg| at most this (as ``--mesh-angle``): a million turns
+MAX_ANGLE_DEG = 3.6e8
+#: the engine's bounds of the linear analyses' counts (as ``--samples``, ``--count``)
+MAX_SAMPLES = 1000000
+MAX_STEPS = 2 ** 53
 
 
 class Param(NamedTuple):
@@ -70,7 +76,9 @@ def _param_value(kind: str, text: str) -> Any:
 
 
 def _as_set_text(name: str, value: Any) -> str:
-    """A keyword argument as the text `--set name=text` would carry."""
+    """A keyword argument as the text `--set name=text` would carry (the engine checks the value
+    against the declaration: its type, range and choices)."""
+    check_str("Model", "a parameter name", name)
     if isinstance(value, (bool, np.bool_)):
         return "true" if value else "false"
     if isinstance(value, numbers.Integral):
@@ -78,9 +86,11 @@ def _as_set_text(name: str, value: Any) -> str:
     if isinstance(value, numbers.Real):
         return repr(float(value))  # shortest text that reads back to the same double
     if isinstance(value, str):
-        return value
-    raise TypeError("parameter %s: expected a number, a string or a bool, got %s"
-                    % (name, type(value).__name__))
+        return check_str("Model", "parameter %s" % name, value)
+    from ._args import ModelTypeError, _error
+
+    raise _error(ModelTypeError, "Model: parameter %s expects a number, a string or a bool, got %r (%s)"
+                 % (name, value, type(value).__name__))
 
 
 def _metadata_dict(rows) -> Dict[str, Dict[str, Any]]:
@@ -142,7 +152,7 @@ class Model:
     """
 
     def __init__(self, path: PathLike, **params: Any) -> None:
-        self._path = os.fspath(path)
+        self._path = check_path("Model", "path", path)
         self._overrides = {k: _as_set_text(k, v) for k, v in params.items()}
         self._core = _core.Model(self._path, list(self._overrides.items()))
         info = self._core.info()
@@ -230,37 +240,38 @@ class Model:
         With the same settings the samples are bit-identical to ``hertz run``.  The GIL is released
         while integrating; Ctrl-C raises KeyboardInterrupt at the next output sample.
         """
+        fn = "Model.run"
         sel = None
         if channels is not None:
-            names = [channels] if isinstance(channels, str) else list(channels)
+            names = [channels] if isinstance(channels, str) else check_seq(fn, "channels", channels)
             sel = []
             for c in names:
+                check_str(fn, "a channel name", c)
                 if c not in self._chan_index:
                     raise _model_error("the model has no channel '%s' (it has: %s)"
                                        % (c, ", ".join(self._chan_index)), self._path)
+                if self._chan_index[c] in sel:
+                    raise _model_error("%s: channel '%s' is given twice" % (fn, c), None)
                 sel.append(self._chan_index[c])
         at = None
         if atol is not None:
             at = [0.0] * len(ATOL_KINDS)
-            for k, v in atol.items():
+            for k, v in check_mapping(fn, "atol", atol).items():
+                check_str(fn, "an atol kind", k)
                 if k not in ATOL_KINDS:
                     raise _model_error("atol: unknown kind '%s' (use %s)" % (k, ", ".join(ATOL_KINDS[:4])),
                                        None)
-                if not float(v) > 0:
-                    raise _model_error("atol must be > 0 (%s=%s)" % (k, v), None)
-                at[ATOL_KINDS.index(k)] = float(v)
+                at[ATOL_KINDS.index(k)] = check_real(fn, "atol[%r]" % k, v, 0.0, None, open_lo=True)
+        for k, v in (("solver", solver), ("linsol", linsol)):
+            if v is not None:
+                check_str(fn, k, v)  # the engine checks the name
         kw: Dict[str, Any] = dict(solver=solver, linsol=linsol, atol=at, channels=sel,
-                                  max_steps=-1 if max_steps is None else int(max_steps),
-                                  fd_jacobian=bool(fd_jacobian))
+                                  max_steps=-1 if max_steps is None else check_int(fn, "max_steps", max_steps,
+                                                                                   1, MAX_STEPS),
+                                  fd_jacobian=check_bool(fn, "fd_jacobian", fd_jacobian))
         for k, v in (("t_end", t_end), ("settle", settle), ("fs", fs), ("rtol", rtol)):
-            if v is None:
-                kw[k] = math.nan  # the model's default
-            elif not math.isfinite(float(v)):
-                raise _model_error("%s must be a finite number, got %r" % (k, v), None)
-            else:
-                kw[k] = float(v)
-        if max_steps is not None and int(max_steps) < 1:
-            raise _model_error("max_steps must be >= 1, got %r" % (max_steps,), None)
+            # finite here; the ranges and the sample limit are the engine's (hz_options_check)
+            kw[k] = math.nan if v is None else check_real(fn, k, v)
         return Result(self, self._core.run(**kw))
 
     # ---- the operating point and its modes (include/hertz_linear.h, physics.md 14) ----------------
@@ -272,7 +283,7 @@ class Model:
         default 1024), or frozen with the drive turned by ``mesh_angle_deg``.  Raises
         :class:`SolverError` where no equilibrium exists (a free body under a net load).
         """
-        angle = None if mesh_angle_deg is None else math.radians(float(mesh_angle_deg))
+        samples, angle = _point_args("Model.static", samples, mesh_angle_deg)
         r = self._core.static(samples=samples, mesh_angle=angle)
         names = [d.name for d in self.dofs]
         outs = [(e.name, o) for e in self.elements for (o, _u) in e.outputs]
@@ -289,8 +300,9 @@ class Model:
         (nmode,), ``shape`` (nmode x ndof, columns in ``dofs`` order), ``strain`` and ``kinetic``
         (nmode x nelem, the share of each element, columns in ``elements`` order).
         """
-        angle = None if mesh_angle_deg is None else math.radians(float(mesh_angle_deg))
-        r = self._core.modes(count=int(count), samples=samples, mesh_angle=angle)
+        samples, angle = _point_args("Model.modes", samples, mesh_angle_deg)
+        count = check_int("Model.modes", "count", count, 0, MAX_SAMPLES)
+        r = self._core.modes(count=count, samples=samples, mesh_angle=angle)
         return Modes(r["frequency_hz"], r["damping_ratio"], r["multiplicity"].astype(int), r["shape"],
                      r["strain"], r["kinetic"], [d.name for d in self.dofs], [e.name for e in self.elements],
                      r["rigid"])
@@ -304,6 +316,16 @@ class Model:
         return "<hertz.Model %s (%s): %d DOFs, %d elements, %d channels%s>" % (
             self.name, self._path, self._info["ndof"], self._info["nelem"], len(self._channels),
             "; " + over if over else "")
+
+
+def _point_args(fn: str, samples: Any, mesh_angle_deg: Any):
+    """samples (None or 1..1e6) and the mesh angle in radians (None, or from degrees)."""
+    if samples is not None:
+        samples = check_int(fn, "samples", samples, 1, MAX_SAMPLES)
+    angle = None
+    if mesh_angle_deg is not None:
+        angle = math.radians(check_real(fn, "mesh_angle_deg", mesh_angle_deg, -MAX_ANGLE_DEG, MAX_ANGLE_DEG))
+    return samples, angle
 
 
 def _rebuild(path: str, overrides: Dict[str, str]) -> Model:
@@ -367,6 +389,7 @@ class Result:
         return self._run.options["fs"]
 
     def __getitem__(self, name: str) -> np.ndarray:
+        check_str("Result[]", "the channel name", name)
         try:
             return self.data[self._names.index(name)]
         except ValueError:
@@ -416,9 +439,10 @@ class Result:
         return self._write(path, ".npy")
 
     def _write(self, path: Optional[PathLike], ext: str) -> str:
-        p = _default_out(self.model.path, ext) if path is None else os.fspath(path)
+        p = _default_out(self.model.path, ext) if path is None else check_path(
+            "Result.to_" + ext[1:], "path", path)
         if not p.endswith(ext):
-            raise ValueError("%s: expected a %s file name" % (p, ext))
+            raise _model_error("%s: expected a %s file name" % (p, ext), None)
         self._run.write(p)
         return p
 

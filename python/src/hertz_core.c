@@ -473,7 +473,6 @@ static PyObject* Model_run(ModelObject* self, PyObject* args, PyObject* kw) {
   const hz_model* m = self->m;
   hz_options o;
   hz_options_default(&o, m);
-  if (rtol == 0) return option_error("rtol must be > 0%s", "");
   if (!isnan(rtol)) o.rtol = rtol;
   if (!isnan(t_end)) o.t_end = t_end;
   if (!isnan(settle)) o.settle = settle;
@@ -497,14 +496,10 @@ static PyObject* Model_run(ModelObject* self, PyObject* args, PyObject* kw) {
     }
     Py_DECREF(seq);
   }
-  if (!(o.fs > 0) || !(o.t_end > 0) || !(o.settle >= 0) || !isfinite(o.t_end * o.fs) ||
-      o.t_end * o.fs > 1e10) {
-    hz_error e = {HZ_ERR_INPUT, ""};
-    snprintf(e.msg, sizeof e.msg,
-             "need fs > 0, t_end > 0 and settle >= 0 (got fs %g, t_end %g, settle %g)", o.fs,
-             o.t_end, o.settle);
-    return raise_hz(&e, NULL);
-  }
+  /* the engine's checks and limits (the sample limit, HERTZ_MAX_OUTPUT_MB) before the arrays
+   * are allocated: hz_run makes the same check, with the same message, too late for them */
+  hz_error oe = {0};
+  if (hz_options_check(m, &o, &oe)) return raise_hz(&oe, NULL);
   RunObject* r = PyObject_New(RunObject, &RunType);
   if (!r) return NULL;
   /* PyObject_New does not zero the fields */
@@ -747,6 +742,9 @@ static int point_options(PyObject* samples, PyObject* angle, hz_point_options* o
   return 0;
 }
 
+/* the linear analyses poll this (hz_linear_set_cancel) in the thread that runs them */
+static int linear_cancel(void* user) { return atomic_load((atomic_int*)user); }
+
 typedef struct static_job {
   const hz_model* m;
   hz_static_options o;
@@ -755,14 +753,17 @@ typedef struct static_job {
   hz_static_report rep;
   hz_error err;
   int rc;
+  atomic_int cancel;
 } static_job;
 
 static void do_static(void* p) {
   static_job* j = p;
+  hz_linear_set_cancel(linear_cancel, &j->cancel);
   hz_data* d = hz_data_new(j->m, &j->err);
   j->rc = d ? hz_static_solve(j->m, d, &j->o, j->y, &j->rep, &j->err) : HZ_ERR_MEMORY;
   if (!j->rc && j->m->nout) j->rc = hz_point_outputs(j->m, d, &j->o.point, j->y, j->out, &j->err);
   hz_data_free(d);
+  hz_linear_set_cancel(NULL, NULL);
 }
 
 /* static(samples=None, mesh_angle=None) -> dict: q, v (ndof), outputs (nout), the report */
@@ -780,8 +781,9 @@ static PyObject* Model_static(ModelObject* self, PyObject* args, PyObject* kw) {
   j.y = calloc((size_t)m->nstate + 1, sizeof *j.y);
   j.out = calloc((size_t)m->nout + 1, sizeof *j.out);
   if (!j.y || !j.out) return free(j.y), free(j.out), PyErr_NoMemory();
-  Py_BEGIN_ALLOW_THREADS do_static(&j);
-  Py_END_ALLOW_THREADS if (j.rc) {
+  atomic_init(&j.cancel, 0);
+  if (run_blocking(do_static, &j, &j.cancel)) return free(j.y), free(j.out), NULL;
+  if (j.rc) {
     free(j.y), free(j.out);
     return raise_hz(&j.err, m->path);
   }
@@ -801,13 +803,16 @@ typedef struct modes_job {
   hz_modes_result r;
   hz_error err;
   int rc;
+  atomic_int cancel;
 } modes_job;
 
 static void do_modes(void* p) {
   modes_job* j = p;
+  hz_linear_set_cancel(linear_cancel, &j->cancel);
   hz_data* d = hz_data_new(j->m, &j->err);
   j->rc = d ? hz_modes(j->m, d, NULL, &j->o, &j->r, &j->err) : HZ_ERR_MEMORY;
   hz_data_free(d);
+  hz_linear_set_cancel(NULL, NULL);
 }
 
 /* modes(count=0, samples=None, mesh_angle=None) -> dict of arrays, at the static operating point */
@@ -824,8 +829,9 @@ static PyObject* Model_modes(ModelObject* self, PyObject* args, PyObject* kw) {
   hz_modes_options_default(&j.o);
   j.o.count = count;
   if (point_options(samples, angle, &j.o.point)) return NULL;
-  Py_BEGIN_ALLOW_THREADS do_modes(&j);
-  Py_END_ALLOW_THREADS if (j.rc) return raise_hz(&j.err, self->m->path);
+  atomic_init(&j.cancel, 0);
+  if (run_blocking(do_modes, &j, &j.cancel)) return hz_modes_free(&j.r), NULL;
+  if (j.rc) return raise_hz(&j.err, self->m->path);
   const hz_modes_result* r = &j.r;
   double* mult = malloc((size_t)(r->nmode + 1) * sizeof *mult);
   for (int k = 0; mult && k < r->nmode; k++) mult[k] = r->multiplicity[k];
@@ -984,6 +990,15 @@ static PyObject* py_sweep(PyObject* mod, PyObject* args, PyObject* kw) {
     free(j);
     Py_XDECREF(outobj), Py_XDECREF(pathobj);
     return e;
+  }
+  if (jobs < 0 || si < 0 || sn < 1 || si >= sn) {
+    hz_sweep_free(&j->sw);
+    free(j);
+    Py_XDECREF(outobj), Py_XDECREF(pathobj);
+    hz_error e = {HZ_ERR_INPUT, ""};
+    snprintf(e.msg, sizeof e.msg, "sweep: need jobs >= 0 and 0 <= shard_index < shard_count, got "
+             "jobs %d, shard %ld/%ld", jobs, si, sn);
+    return raise_hz(&e, NULL);
   }
   hz_dataset_options_default(&j->o);
   j->o.out_dir = PyBytes_AS_STRING(outobj);

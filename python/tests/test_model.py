@@ -79,7 +79,7 @@ def test_bool_and_float_arguments_read_as_the_cli_text(cli):
     m = hertz.Model(GEARBOX, spall=True, load_Nm=0.1 + 0.2)
     assert m.params["spall"].value is True
     assert m.params["load_Nm"].value == 0.1 + 0.2
-    with pytest.raises(TypeError, match="parameter x0_mm: expected a number, a string or a bool"):
+    with pytest.raises(TypeError, match="parameter x0_mm expects a number, a string or a bool"):
         hertz.Model(TWO_MASS, x0_mm=[1])
 
 
