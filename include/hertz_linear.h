@@ -155,7 +155,8 @@ void hz_modes_free(hz_modes_result* r);
 /* The work of a linear analysis is bounded (HERTZ_MAX_LINEAR_GFLOP, docs/security.md): the
  * dense eigen-solve of hz_modes is estimated before it starts (about 10 n^3 floating-point
  * operations for the symmetric problem, 200 n^3 for the damped state-space one) and an FRF from
- * its first sparse factorisation times the number of frequencies; above the budget they fail
+ * its first sparse factorisation times the number of frequencies (sparse flops counted 20 times:
+ * they run about that much slower); above the budget they fail
  * with HZ_ERR_INPUT and a message saying how to raise it.
  *
  * Cancelling: the analyses (hz_linearize, hz_modes, hz_frf) call the calling thread's cancel

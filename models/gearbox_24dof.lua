@@ -38,7 +38,7 @@ local speed    = param{name = "speed_rpm", default = 1500, unit = "rpm", min = 1
 local load     = param{name = "load_Nm", default = 20, unit = "N*m", min = 0, doc = "brake torque T2 (paper: 20-70)"}
 local defect   = param{name = "defect", default = "none", choices = {"none", "outer", "inner", "ball"},
                        doc = "localized bearing defect"}
-local dbearing = param{name = "defect_bearing", default = 1, min = 1, max = 4, doc = "which bearing (1-2: 6304 pinion shaft, 3-4: 6207 gear shaft)"}
+local dbearing = param{name = "defect_bearing", default = 1, min = 1, max = 4, integer = true, doc = "which bearing (1-2: 6304 pinion shaft, 3-4: 6207 gear shaft)"}
 local dwidth   = param{name = "defect_width_mm", default = 0.3, unit = "mm", min = 0, doc = "defect width Wd (Table 5)"}
 local ddepth   = param{name = "defect_depth_mm", default = 1.0, unit = "mm", min = 0, doc = "defect depth H (Table 5)"}
 local dangle   = param{name = "defect_angle_deg", default = -110, unit = "deg",

@@ -21,12 +21,12 @@ local speed    = param{name = "speed_rpm", default = 1500, unit = "rpm", doc = "
 local load     = param{name = "load_Nm", default = 40, unit = "N*m", min = 0, doc = "brake torque on the output shaft"}
 local defect   = param{name = "defect", default = "none", choices = {"none", "outer", "inner", "ball"},
                        doc = "localized bearing defect"}
-local dbearing = param{name = "defect_bearing", default = 1, min = 1, max = 6,
+local dbearing = param{name = "defect_bearing", default = 1, min = 1, max = 6, integer = true,
                        doc = "which bearing: 1-2 input shaft, 3-4 intermediate, 5-6 output"}
 local dwidth   = param{name = "defect_width_mm", default = 0.5, unit = "mm", min = 0, doc = "defect width"}
 local ddepth   = param{name = "defect_depth_mm", default = 1.0, unit = "mm", min = 0, doc = "defect depth"}
 local spall    = param{name = "spall", default = false, doc = "tooth spall on tooth 1 of gear `spall_gear`, on its loaded face"}
-local sgear    = param{name = "spall_gear", default = 1, min = 1, max = 4,
+local sgear    = param{name = "spall_gear", default = 1, min = 1, max = 4, integer = true,
                        doc = "1 pinion 1, 2 gear 2, 3 pinion 3, 4 gear 4"}
 local swidth   = param{name = "spall_width_mm", default = 10, unit = "mm", min = 0, doc = "spall width across the face"}
 local sensor   = param{name = "sensor", default = "1y",

@@ -113,6 +113,17 @@ done
 [ $? -eq 1 ] && grep -qF "hertz campbell: --orders: no element of the model reports 'NOPE' (it has: " err.txt &&
   [ ! -e c.csv ] && ok "campbell --orders NOPE: refused, nothing written" || bad "--orders NOPE: $(cat err.txt)"
 
+# an index parameter (param{integer = true}) refuses a fraction, from --set and from a Campbell sweep
+G=$SRC/models/gearbox_24dof.lua
+"$HERTZ" params "$G" --set defect_bearing=2.5 >out.txt 2>err.txt
+[ $? -eq 1 ] && grep -qxF "hertz: error: $G:41: param 'defect_bearing' expects a whole number, got '2.5'" err.txt &&
+  ok "--set defect_bearing=2.5 refused" || bad "--set defect_bearing=2.5: $(cat err.txt)"
+"$HERTZ" campbell "$G" --param defect_bearing --range 1:4:5 --out c.csv >out.txt 2>err.txt
+[ $? -ne 0 ] && grep -qF "param 'defect_bearing' expects a whole number, got '1.75'" err.txt &&
+  ok "campbell over defect_bearing 1:4:5 refuses 1.75" || bad "campbell defect_bearing 1:4:5: $(cat err.txt)"
+"$HERTZ" params "$G" --set defect_bearing=3 --set spall_width_mm=2.5 >out.txt 2>err.txt &&
+  grep -q "^defect_bearing  *3 " out.txt && ok "--set defect_bearing=3 taken" || bad "defect_bearing=3: $(cat err.txt)"
+
 # what they take is still taken: whole numbers in exponent form, signs, decimals
 "$HERTZ" modes "$T" --count 1e0 --samples 2.0 --cluster-tol 1e-6 --mesh-angle -7.5 --at static >out.txt 2>err.txt &&
   [ "$(grep -c 'Hz' out.txt)" -ge 1 ] && ok "modes --count 1e0 --samples 2.0 --mesh-angle -7.5 accepted" ||

@@ -23,6 +23,10 @@ expect 2 "drive and load do not balance" -- static "$M/unbalanced_drive.lua"
 expect 2 "no equilibrium" -- modes "$M/free_body.lua"
 expect 1 "--count expects a whole number from 1 to 1000000, got '0'" -- modes "$T" --count 0
 expect 1 "--range expects A:B:N" -- campbell "$T" --param k --range 1:2
+# the work of the dense and sparse linear algebra is bounded before it is done
+CH=$SRC/bench/models/spring_chain.lua
+expect 1 "hertz: error: modes: the damped state-space eigenproblem of 3000 DOFs costs about 5.4e+03 GFLOP, above the limit of 300 GFLOP (raise it with HERTZ_MAX_LINEAR_GFLOP)" -- modes "$CH" --set bodies=3000
+expect 1 "hertz: error: frf: 1000000 frequencies of the 3000-DOF dynamic stiffness cost about 3.58e+03 GFLOP (0.00358 per frequency), above the limit of 300 GFLOP (raise it with HERTZ_MAX_LINEAR_GFLOP, or ask for fewer points)" -- frf "$CH" --set bodies=3000 --input m1.x --output m2.x --points 1000000 --out "$work/big.csv"
 expect 1 "no DOF named 'm3.x'" -- frf "$T" --input m3.x --output m2.x
 expect 1 "--start must be static or initial" -- run "$T" --start later
 expect 1 'bad_start.lua:5: simulation: start must be "initial" or "static"' -- run "$M/bad_start.lua"

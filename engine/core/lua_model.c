@@ -253,7 +253,8 @@ static int parse_bool(const char* s, int* out) {
 }
 
 static int l_param(lua_State* L) {
-  static const char* keys[] = {"name", "default", "unit", "doc", "min", "max", "choices", NULL};
+  static const char* keys[] = {"name",    "default", "unit",    "doc", "min",
+                               "max",     "choices", "integer", NULL};
   loader* ld = get_loader(L);
   hz_spec* s = ld->spec;
   luaL_checktype(L, 1, LUA_TTABLE);
@@ -287,6 +288,12 @@ static int l_param(lua_State* L) {
     lfail(L, "param '%s': 'choices' must be a list of strings", name);
   }
   double mn = opt_field_number(L, 1, "min", -HUGE_VAL), mx = opt_field_number(L, 1, "max", HUGE_VAL);
+  /* integer = true: a count or an index (a bearing, a gear, planets), never a fraction */
+  lua_getfield(L, 1, "integer");
+  if (!lua_isnil(L, -1) && !lua_isboolean(L, -1))
+    lfail(L, "param '%s': 'integer' must be true or false", name);
+  int whole = lua_toboolean(L, -1);
+  lua_pop(L, 1);
 
   size_t deflen = 0;
   lua_getfield(L, 1, "default");
@@ -318,6 +325,9 @@ static int l_param(lua_State* L) {
         lfail(L, "param '%s' expects a number%s%s, got '%s'", name, *unit ? " in " : "",
                    unit, given);
     }
+    if (whole && v != floor(v))
+      lfail(L, "param '%s' expects a whole number, got '%s'", name,
+            given ? given : hzu_fmt_double(v, nb, sizeof nb));
     if (v < mn || v > mx)
       lfail(L, "param '%s' = %g is out of range [%g, %g]%s%s", name, v, mn, mx,
                  *unit ? " " : "", unit);
@@ -326,6 +336,7 @@ static int l_param(lua_State* L) {
     lua_pushnumber(L, v);
   } else if (dt == LUA_TBOOLEAN) {
     int v = lua_toboolean(L, -1);
+    if (whole) lfail(L, "param '%s': 'integer' applies to numbers", name);
     p.type = HZ_PARAM_BOOL;
     p.fallback = hzu_strdup(v ? "true" : "false");
     if (given && parse_bool(given, &v)) {
@@ -336,6 +347,7 @@ static int l_param(lua_State* L) {
     lua_pushboolean(L, v);
   } else {
     const char* v = lua_tostring(L, -1);
+    if (whole) lfail(L, "param '%s': 'integer' applies to numbers", name);
     p.type = HZ_PARAM_STRING;
     const char* def = v;
     if (given) v = given;
