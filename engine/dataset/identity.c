@@ -26,7 +26,7 @@
 #include "dataset_impl.h"
 #include "hertz_io.h"
 #include "internal.h"
-#include "run_file.h"
+#include "yaml_doc.h"
 
 /* ---- SHA-256 (FIPS 180-4) -------------------------------------------------------------------- */
 
