@@ -18,13 +18,22 @@
 -- (`motor_load_hp`), EDM pits of 0.007-0.021 in, the accelerometer at 12 o'clock on the motor's
 -- drive-end housing, sampled at 12 kHz.
 --   hertz run models/bearing_rig.lua --set preset=cwru_de --set motor_load_hp=2 --set defect=inner
+--
+-- preset = "mfpt": the MFPT bearing-fault rig (docs/realism.md): the `MFPT` bearing (8 balls of
+-- 5.969 mm on a 31.623 mm pitch circle), 25 Hz (1500 rpm), a radial load on the test bearing of
+-- `radial_load_lbf` (0-300 lbf), sampled at 48,828 Hz, the accelerometer on the test housing.
+--   hertz run models/bearing_rig.lua --set preset=mfpt --set radial_load_lbf=200 --set defect=outer
 local bearings = require "bearings"
 local machine = require "machine"
 model "bearing_rig"
 
-local preset    = param{name = "preset", default = "none", choices = {"none", "cwru_de"},
+local preset    = param{name = "preset", default = "none", choices = {"none", "cwru_de", "mfpt"},
                         doc = "none, or the public drive-end rig (sets the defaults below)"}
 local cwru = preset == "cwru_de"
+local mfpt = preset == "mfpt"
+local LBF = 4.4482216152605  -- N per lbf
+local lbf       = param{name = "radial_load_lbf", default = 200, unit = "lbf", min = 0, max = 1000,
+                        doc = "mfpt: radial load on the test bearing (0-300 lbf on the rig); sets radial_load_N"}
 local hp        = param{name = "motor_load_hp", default = 0, unit = "hp", min = 0, max = 3,
                         doc = "cwru_de: dynamometer load, sets the speed (1797, 1772, 1750, 1730 rpm at 0-3 hp)"}
 local function cwru_rpm(h) -- the rig's published speeds, linear between them
@@ -32,12 +41,14 @@ local function cwru_rpm(h) -- the rig's published speeds, linear between them
   local i = math.min(math.floor(h), 2)
   return t[i + 1] + (t[i + 2] - t[i + 1]) * (h - i)
 end
-local bearing   = param{name = "bearing", default = "6205", choices = bearings.names(),
-                        doc = "bearing preset (models/lib/bearings.lua)"}
+local bearing   = param{name = "bearing", default = mfpt and "MFPT" or "6205", choices = bearings.names(),
+                        doc = "bearing preset (models/lib/bearings.lua; mfpt: MFPT)"}
 local speed     = param{name = "speed_rpm", default = cwru and cwru_rpm(hp) or 1500, unit = "rpm", min = 1,
                         doc = "shaft speed"}
-local load      = param{name = "radial_load_N", default = 1000, unit = "N", min = 0,
-                        doc = "radial load on the shaft, shared by the two bearings"}
+local load      = param{name = "radial_load_N", default = mfpt and 2 * lbf * LBF + 2.0 * 9.80665 or 1000,
+                        unit = "N", min = 0,
+                        doc = "radial load on the shaft, shared by the two bearings (mfpt: twice radial_load_lbf "
+                              .. "in N, so the test bearing carries it, plus the 2 kg shaft's weight)"}
 local defect    = param{name = "defect", default = "none", choices = {"none", "outer", "inner", "ball"},
                         doc = "localized defect on the test bearing"}
 local width     = param{name = "defect_width_mm", default = cwru and 0.1778 or 0.3, unit = "mm", min = 0,
@@ -114,7 +125,7 @@ if mode1 > 0 then top = machine.casing_mode{name = "casing1", dof = top, frequen
 if mode2 > 0 then top = machine.casing_mode{name = "casing2", dof = top, frequency = mode2, damping = mode_zeta} end
 
 -- start near the static position so that settling is short
-simulation{t_end = 1.0, settle = 0.1, fs = cwru and 12000 or 20000}
+simulation{t_end = 1.0, settle = 0.1, fs = cwru and 12000 or mfpt and 48828 or 20000}
 
 if sens_f > 0 then   -- m/s^2, along the load
   channel{name = "sensor", element = machine.sensor{name = "accelerometer", dof = top, resonance = sens_f,

@@ -18,6 +18,10 @@ local presets = {
   -- the bearing of the most used public bearing-fault test rigs
   ["6205"] = {bore = 25e-3, outer_diameter = 52e-3, width = 15e-3,
               n_balls = 9, ball_diameter = 7.94e-3, pitch_diameter = 39.04e-3},
+  -- the test bearing of the MFPT bearing-fault rig (its published geometry: 8 balls of 0.235 in
+  -- on a 1.245 in pitch circle, contact angle 0; the envelope is not published)
+  MFPT = {n_balls = 8, ball_diameter = 0.235 * 25.4e-3, pitch_diameter = 1.245 * 25.4e-3,
+          contact_angle = 0},
 }
 
 -- the geometry keys ball_bearing{} accepts
