@@ -57,7 +57,7 @@ static const hze_param defect_fields[D_NFIELD] = {
 enum {
   P_INNER, P_OUTER, P_SHAFT, P_SPEED, P_NB, P_DB, P_DM, P_ALPHA, P_FI, P_FO, P_CLEARANCE,
   P_METHOD, P_K, P_E, P_NU, P_RHO, P_ZETA, P_DELTA0, P_C, P_CLIP, P_PHASE, P_DEFECTS, P_CURVATURE,
-  P_SLIP, P_SLIP_REVS, P_JITTER, P_SEED, P_OUTER_SHAFT,
+  P_SLIP, P_SLIP_REVS, P_JITTER, P_SEED, P_OUTER_SHAFT, P_ECC, P_ECC_PHASE,
   NPARAM
 };
 
@@ -113,6 +113,11 @@ static const hze_param params[NPARAM] = {
     [P_OUTER_SHAFT] = {"outer_shaft", HZE_DOF, "", 0, 0, 0, HZE_MAY_BE_GROUND, NULL,
                        "rotation carrying the outer race (a planet bearing: the planet's theta); "
                        "omitted: the outer race does not turn", NULL, 0},
+    [P_ECC] = {"eccentricity", HZE_REAL, "m", 0, 0, 1e-3, 0, NULL,
+               "eccentricity of the inner raceway on the shaft, turning with it (the radial runout "
+               "reads twice it; ISO 492 normal class: runout 10-15 um for 18-50 mm bores)", NULL, 0},
+    [P_ECC_PHASE] = {"eccentricity_phase", HZE_REAL, "rad", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
+                     "direction of the eccentricity at theta_s = 0", NULL, 0},
 };
 
 typedef struct bearing {
@@ -130,6 +135,7 @@ typedef struct bearing {
   double slip, jitter;
   hzu_slip walk; /* the cage's phase wander, rad of shaft angle (off: walk.n == 0) */
   hzu_slip* jit; /* (nb) each ball's wander in its pocket, rad, or NULL */
+  double ecc, ecc_phase; /* the inner raceway's eccentricity on the shaft (physics.md 15.1) */
 } bearing;
 
 /* ---- contact stiffness (physics.md 3.1) ------------------------------------------------- */
@@ -221,6 +227,8 @@ static int declare(hze_build* b, void** impl) {
   s->spin = (s->dm / (2 * s->db)) * (1 - s->gamma * s->gamma);
   s->phase = hze_real(b, P_PHASE);
   s->clip = hze_bool(b, P_CLIP);
+  s->ecc = hze_real(b, P_ECC);
+  s->ecc_phase = hze_real(b, P_ECC_PHASE);
   int method = hze_enum(b, P_METHOD);
   double E = hze_real(b, P_E), nu = hze_real(b, P_NU);
   if (method == 2) {
@@ -291,6 +299,7 @@ static void destroy(void* impl) {
  * only, so d/d tho of a drop is minus its d/d th. */
 typedef struct cage_state {
   double th, tho, rel, base, c0, s0, dphi, spin_th, spin_rate;
+  double ce, se; /* direction of the inner raceway's eccentricity, th + ecc_phase */
 } cage_state;
 
 /* Total defect drop of ball i at its angle phi (phi advancing by dphi per shaft radian), and its
@@ -340,6 +349,10 @@ static void cage_at(const bearing* s, const hze_eval* ev, cage_state* k) {
   }
   k->c0 = cos(k->base);
   k->s0 = sin(k->base);
+  if (s->ecc > 0) {
+    k->ce = cos(k->th + s->ecc_phase);
+    k->se = sin(k->th + s->ecc_phase);
+  }
 }
 
 /* The ball's own wander in its pocket (physics.md 12.1): turns its direction, its angle and its
@@ -378,6 +391,12 @@ static inline void ball_state(const bearing* s, const hze_eval* ev, const cage_s
   b->drate_dth = b->dphi * (-dvx * b->s + dvy * b->c);
   b->ddelta_dtho = (1.0 - b->dphi) * (-dx * b->s + dy * b->c) + dd;
   b->drate_dtho = (1.0 - b->dphi) * (-dvx * b->s + dvy * b->c);
+  if (s->ecc > 0) { /* the raceway's centre at e (cos, sin)(th + phase) from the journal's */
+    double sn = b->s * k->ce - b->c * k->se; /* sin(phi - th - phase) */
+    b->delta += s->ecc * (b->c * k->ce + b->s * k->se);
+    b->ddelta_dth += s->ecc * sn * (1.0 - b->dphi);
+    b->ddelta_dtho -= s->ecc * sn * (1.0 - b->dphi);
+  }
   b->loaded = 0;
   b->q = 0.0;
   if (b->delta > 0) {
@@ -463,6 +482,7 @@ static void metadata(const void* impl, const hze_eval* ev, hze_meta* m) {
   hze_meta_real(m, "c_contact", s->c, "N*s/m");
   if (s->slip > 0) hze_meta_real(m, "slip", s->slip, "");
   if (s->jitter > 0) hze_meta_real(m, "ball_jitter", s->jitter, "rad");
+  if (s->ecc > 0) hze_meta_real(m, "eccentricity", s->ecc, "m");
   hzu_pits_describe(m, s->def, s->ndef, "ball");
 }
 

@@ -171,9 +171,9 @@ static void test_envelopes(void) {
   }
 }
 
-static void test_jacobian(const char* profile) {
-  hz_override sets[1] = {{"profile", profile}};
-  hz_model* m = hzt_model("tests/models/bearing_jac.lua", sets, 1);
+static void test_jacobian(const char* profile, const char* ecc_um) {
+  hz_override sets[2] = {{"profile", profile}, {"ecc_um", ecc_um}};
+  hz_model* m = hzt_model("tests/models/bearing_jac.lua", sets, 2);
   hz_error err = {0};
   hz_data* d = hz_data_new(m, &err);
   double* y = calloc((size_t)m->nstate, sizeof *y);
@@ -204,8 +204,8 @@ static void test_jacobian(const char* profile) {
   CHECK(rep.worst_rel < 1e-5 && rep.missing == 0, "%s: worst %.3g at d %s / d %s, %d missing", profile,
         rep.worst_rel, hz_state_name(m, rep.worst_row, rn, 96), hz_state_name(m, rep.worst_col, cn, 96),
         rep.missing);
-  printf("  --  FD Jacobian, %s defects, %g balls loaded, 3 on defects: worst rel. diff %.2g\n", profile,
-         eo[2], rep.worst_rel);
+  printf("  --  FD Jacobian, %s defects, eccentricity %s um, %g balls loaded, 3 on defects: worst rel. "
+         "diff %.2g\n", profile, ecc_um, eo[2], rep.worst_rel);
   free(y);
   hz_data_free(d);
   hz_model_free(m);
@@ -302,12 +302,64 @@ static void test_race_curvature(void) {
   }
 }
 
+/* The bearing's force on the outer race with the inner raceway eccentric on its shaft (physics.md
+ * 15.1), at time t (shaft angle 150 t), the ring's centre at (x, y) um. */
+static void ecc_force(double e_um, double ph_deg, double x_um, double y_um, double t, double f[2]) {
+  char e[32], ph[32], x[32], y[32];
+  snprintf(e, sizeof e, "%.17g", e_um);
+  snprintf(ph, sizeof ph, "%.17g", ph_deg);
+  snprintf(x, sizeof x, "%.17g", x_um);
+  snprintf(y, sizeof y, "%.17g", y_um);
+  hz_override sets[4] = {{"ecc_um", e}, {"ecc_phase_deg", ph}, {"x_um", x}, {"y_um", y}};
+  hz_model* m = hzt_model("tests/models/bearing_ecc.lua", sets, 4);
+  hz_error err = {0};
+  hz_data* d = hz_data_new(m, &err);
+  double* yv = calloc((size_t)m->nstate, sizeof *yv);
+  hz_initial_state(m, yv);
+  hz_channels(m, d, t, yv, f);
+  free(yv);
+  hz_data_free(d);
+  hz_model_free(m);
+}
+
+/* An eccentric raceway is the centred one moved by e along th + phase, exactly: the force at any
+ * shaft angle equals the centred bearing's with the ring displaced by that vector; and a ring at
+ * rest on its eccentric raceway meets the load once per revolution. */
+static void test_eccentricity(void) {
+  const double e = 8.0, ph = 30.0, x = 1.0, y = -20.0;
+  double worst = 0;
+  for (int k = 0; k < 7; k++) {
+    double t = 0.0031 * k + 0.0007, th = 150.0 * t + ph * M_PI / 180.0;
+    double a[2], b[2];
+    ecc_force(e, ph, x, y, t, a);
+    ecc_force(0.0, 0.0, x + e * cos(th), y + e * sin(th), t, b);
+    double mag = hypot(b[0], b[1]);
+    worst = fmax(worst, hypot(a[0] - b[0], a[1] - b[1]) / mag);
+    CHECK(mag > 100, "t = %g: the bearing carries %.3g N (want a loaded state)", t, mag);
+  }
+  CHECK(worst < 1e-9, "eccentric raceway vs displaced ring: worst relative difference %.3g", worst);
+  /* half a revolution apart the eccentricity adds to and then takes from the ring's offset */
+  double up[2], down[2];
+  ecc_force(e, 0.0, 0.0, -20.0, (-M_PI / 2) / 150.0, up);  /* e along -y: 28 um */
+  ecc_force(e, 0.0, 0.0, -20.0, (M_PI / 2) / 150.0, down); /* e along +y: 12 um */
+  double ref28[2], ref12[2];
+  ecc_force(0.0, 0.0, 0.0, -28.0, (-M_PI / 2) / 150.0, ref28); /* the balls where they are then */
+  ecc_force(0.0, 0.0, 0.0, -12.0, (M_PI / 2) / 150.0, ref12);
+  CHECK_REL(up[1], ref28[1], 1e-9, "eccentricity along the offset: the force of a 28 um offset (N)");
+  CHECK_REL(down[1], ref12[1], 1e-9, "eccentricity against the offset: the force of a 12 um offset (N)");
+  printf("  --  eccentric raceway = displaced ring within %.2g; once per revolution %.1f N <-> %.1f N\n",
+         worst, -up[1], -down[1]);
+}
+
 int main(void) {
   test_stiffness();
   test_statics();
   test_energy();
-  test_jacobian("halfsine");
-  test_jacobian("rect");
+  test_jacobian("halfsine", "0");
+  test_jacobian("rect", "0");
+  test_jacobian("halfsine", "3");
+  test_jacobian("rect", "3");
+  test_eccentricity();
   test_bad_input();
   test_race_curvature();
   test_kinematics();
