@@ -34,6 +34,7 @@
 #include "hertz_element.h"
 #include "rolling_bearing.h"
 #include "slip_process.h"
+#include "waviness.h"
 
 /* a defect record: the fields both bearings have (HZU_PIT_*), then this one's */
 enum {
@@ -49,8 +50,9 @@ static const hze_param defect_fields[D_NFIELD] = {
                  "depth H", NULL, 0},
     [HZU_PIT_ANGLE] = {"angle", HZE_REAL, "rad", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
                  "centre: outer race, fixed; inner race, at t = 0 (turns with the shaft); ball, spin phase", NULL, 0},
-    [HZU_PIT_PROFILE] = {"profile", HZE_ENUM, "", 0, 0, 0, 0, "rect|halfsine",
-                   "drop across the pit: step (the seed's) or half-sine", NULL, 0},
+    [HZU_PIT_PROFILE] = {"profile", HZE_ENUM, "", 0, 0, 0, 0, "rect|halfsine|edge",
+                   "drop across the pit: step (the seed's), half-sine, or edge (a gradual entry, "
+                   "re-stressed at the exit edge)", NULL, 0},
     [D_BALL] = {"ball", HZE_INT, "", 1, 1, 1000, 0, NULL, "which ball (ball defects), 1-based", NULL, 0},
 };
 
@@ -58,6 +60,7 @@ enum {
   P_INNER, P_OUTER, P_SHAFT, P_SPEED, P_NB, P_DB, P_DM, P_ALPHA, P_FI, P_FO, P_CLEARANCE,
   P_METHOD, P_K, P_E, P_NU, P_RHO, P_ZETA, P_DELTA0, P_C, P_CLIP, P_PHASE, P_DEFECTS, P_CURVATURE,
   P_SLIP, P_SLIP_REVS, P_JITTER, P_SEED, P_OUTER_SHAFT, P_ECC, P_ECC_PHASE,
+  P_WAVY_O, P_WAVY_I, P_WAVY_B, P_WAVY_L,
   NPARAM
 };
 
@@ -118,6 +121,15 @@ static const hze_param params[NPARAM] = {
                "reads twice it; ISO 492 normal class: runout 10-15 um for 18-50 mm bores)", NULL, 0},
     [P_ECC_PHASE] = {"eccentricity_phase", HZE_REAL, "rad", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
                      "direction of the eccentricity at theta_s = 0", NULL, 0},
+    [P_WAVY_O] = {"waviness_outer", HZE_REAL, "m", 0, 0, 1e-4, 0, NULL,
+                  "RMS waviness and roughness of the outer raceway (0.05-1 um; physics.md 15.4)", NULL, 0},
+    [P_WAVY_I] = {"waviness_inner", HZE_REAL, "m", 0, 0, 1e-4, 0, NULL,
+                  "RMS waviness and roughness of the inner raceway", NULL, 0},
+    [P_WAVY_B] = {"waviness_ball", HZE_REAL, "m", 0, 0, 1e-4, 0, NULL,
+                  "RMS waviness and roughness of each ball (each its own)", NULL, 0},
+    [P_WAVY_L] = {"waviness_orders", HZE_INT, "", 200, 2, 2000, 0, NULL,
+                  "highest waviness order (orders 2 to it, amplitude ~ 1/order): wavelengths down to "
+                  "about the contact's width", NULL, 0},
 };
 
 typedef struct bearing {
@@ -136,6 +148,10 @@ typedef struct bearing {
   hzu_slip walk; /* the cage's phase wander, rad of shaft angle (off: walk.n == 0) */
   hzu_slip* jit; /* (nb) each ball's wander in its pocket, rad, or NULL */
   double ecc, ecc_phase; /* the inner raceway's eccentricity on the shaft (physics.md 15.1) */
+  int wavy;              /* any waviness (physics.md 15.4) */
+  hzu_slip wo, wi;       /* raceway waviness, functions of the angle on the race */
+  hzu_slip* wb;          /* (nb) each ball's, of its spin phase, or NULL */
+  double wavy_rms[3];
 } bearing;
 
 /* ---- contact stiffness (physics.md 3.1) ------------------------------------------------- */
@@ -270,6 +286,25 @@ static int declare(hze_build* b, void** impl) {
       if (hze_account(b, 2 * (size_t)s->jit[i].n, sizeof(double))) return 1;
     }
   }
+  /* waviness: physics.md 15.4 */
+  int lmax = hze_int(b, P_WAVY_L);
+  s->wavy_rms[0] = hze_real(b, P_WAVY_O);
+  s->wavy_rms[1] = hze_real(b, P_WAVY_I);
+  s->wavy_rms[2] = hze_real(b, P_WAVY_B);
+  if (hzu_waviness(&s->wo, s->wavy_rms[0], lmax, hzu_slip_seed(seed, hze_name(b), 1000)) ||
+      hzu_waviness(&s->wi, s->wavy_rms[1], lmax, hzu_slip_seed(seed, hze_name(b), 1001)))
+    return hze_fail(b, -1, "out of memory");
+  if (hze_account(b, 2 * (size_t)(s->wo.n + s->wi.n), sizeof(double))) return 1;
+  if (s->wavy_rms[2] > 0) {
+    s->wb = hze_alloc(b, (size_t)s->nb, sizeof *s->wb);
+    if (!s->wb) return 1;
+    for (int i = 0; i < s->nb; i++) {
+      if (hzu_waviness(&s->wb[i], s->wavy_rms[2], lmax, hzu_slip_seed(seed, hze_name(b), 1002 + (uint64_t)i)))
+        return hze_fail(b, -1, "out of memory");
+      if (hze_account(b, 2 * (size_t)s->wb[i].n, sizeof(double))) return 1;
+    }
+  }
+  s->wavy = s->wo.n || s->wi.n || s->wb;
   hze_output(b, "fx", "N");
   hze_output(b, "fy", "N");
   hze_output(b, "balls_in_contact", "");
@@ -287,6 +322,11 @@ static void destroy(void* impl) {
   if (s->jit)
     for (int i = 0; i < s->nb; i++) hzu_slip_free(&s->jit[i]);
   free(s->jit);
+  hzu_slip_free(&s->wo);
+  hzu_slip_free(&s->wi);
+  if (s->wb)
+    for (int i = 0; i < s->nb; i++) hzu_slip_free(&s->wb[i]);
+  free(s->wb);
   free(s);
 }
 
@@ -369,6 +409,34 @@ static double ball_wander(const bearing* s, const cage_state* k, int i, ball* b,
   return phi + e;
 }
 
+/* Waviness (physics.md 15.4): material the raceways and the ball add to ball i's deflection at its
+ * angle phi, and its derivatives with respect to the shaft and outer-race angles. */
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+static double ball_waviness(const bearing* s, const cage_state* k, int i, double phi, double dphi,
+                            double* dth, double* dtho) {
+  double d, w = 0.0;
+  *dth = *dtho = 0.0;
+  if (s->wo.n) { /* the outer race's point under the ball: phi - tho */
+    w += hzu_slip_eval(&s->wo, phi - k->tho, &d);
+    *dth += d * dphi;
+    *dtho -= d * dphi;
+  }
+  if (s->wi.n) { /* the inner race's: phi - th */
+    w += hzu_slip_eval(&s->wi, phi - k->th, &d);
+    *dth += d * (dphi - 1.0);
+    *dtho += d * (1.0 - dphi);
+  }
+  if (s->wb) { /* the ball's points facing the outer race and, half a turn on, the inner */
+    double d2;
+    w += hzu_slip_eval(&s->wb[i], k->spin_th, &d) + hzu_slip_eval(&s->wb[i], k->spin_th + M_PI, &d2);
+    *dth += (d + d2) * k->spin_rate;
+    *dtho -= (d + d2) * k->spin_rate;
+  }
+  return w;
+}
+
 /* the per-ball kernel of forces, jacobian and outputs: inlined into each (a call per ball costs
  * ~10 % of a bearing model's run) */
 #if defined(__GNUC__)
@@ -396,6 +464,12 @@ static inline void ball_state(const bearing* s, const hze_eval* ev, const cage_s
     b->delta += s->ecc * (b->c * k->ce + b->s * k->se);
     b->ddelta_dth += s->ecc * sn * (1.0 - b->dphi);
     b->ddelta_dtho -= s->ecc * sn * (1.0 - b->dphi);
+  }
+  if (s->wavy) {
+    double wth, wtho;
+    b->delta += ball_waviness(s, k, i, phi, b->dphi, &wth, &wtho);
+    b->ddelta_dth += wth;
+    b->ddelta_dtho += wtho;
   }
   b->loaded = 0;
   b->q = 0.0;
@@ -483,6 +557,9 @@ static void metadata(const void* impl, const hze_eval* ev, hze_meta* m) {
   if (s->slip > 0) hze_meta_real(m, "slip", s->slip, "");
   if (s->jitter > 0) hze_meta_real(m, "ball_jitter", s->jitter, "rad");
   if (s->ecc > 0) hze_meta_real(m, "eccentricity", s->ecc, "m");
+  if (s->wo.n) hze_meta_real(m, "waviness_outer", s->wavy_rms[0], "m");
+  if (s->wi.n) hze_meta_real(m, "waviness_inner", s->wavy_rms[1], "m");
+  if (s->wb) hze_meta_real(m, "waviness_ball", s->wavy_rms[2], "m");
   hzu_pits_describe(m, s->def, s->ndef, "ball");
 }
 

@@ -138,7 +138,7 @@ void hzu_bearing_frequencies(hze_meta* m, const hzu_bearing_geometry* g, double 
 }
 
 void hzu_pits_describe(hze_meta* m, const hzu_pit* pits, int n, const char* element) {
-  static const char* profiles[] = {"rect", "halfsine"};
+  static const char* profiles[] = {"rect", "halfsine", "edge"};
   const char* races[] = {"outer", "inner", element};
   char buf[512] = "";
   for (int k = 0; k < n; k++) {

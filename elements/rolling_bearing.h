@@ -76,7 +76,7 @@ void hzu_races_jacobian(const hzu_races* r, double cd, const hzu_load* l, hze_ja
 /* ---- localized pits (physics.md 3.4, 10.3) ------------------------------------------------ */
 
 enum { HZU_RACE_OUTER, HZU_RACE_INNER, HZU_RACE_ELEMENT };
-enum { HZU_PROFILE_RECT, HZU_PROFILE_HALFSINE };
+enum { HZU_PROFILE_RECT, HZU_PROFILE_HALFSINE, HZU_PROFILE_EDGE };
 
 /* The fields of one defect record, in this order in both bearings' `defects` (the roller's adds
  * `length`); `race` values past "inner" all name the rolling element. */
@@ -145,6 +145,13 @@ static inline int hzu_pit_depth(const hzu_pit* p, double x, double rate, double*
   if (p->profile == HZU_PROFILE_RECT) {
     *h = p->drop;
     *dh = 0.0;
+  } else if (p->profile == HZU_PROFILE_EDGE) {
+    /* entry and exit (physics.md 15.2): the element rolls off the entry edge, its centre on a
+     * parabola from zero slope, to the full drop at the exit edge, where it is re-stressed at
+     * once.  The entry is the edge met first, whichever way the pit moves under the element. */
+    double u = (rate >= 0 ? x + p->half : p->half - x) / (2.0 * p->half);
+    *h = p->drop * u * u;
+    *dh = p->drop * u * (rate >= 0 ? rate : -rate) / p->half;
   } else { /* half-sine: continuous across the pit's edges */
     double a = 0.5 * M_PI / p->half;
     *h = p->drop * cos(a * x);

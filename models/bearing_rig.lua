@@ -51,21 +51,26 @@ local load      = param{name = "radial_load_N", default = mfpt and 2 * lbf * LBF
                               .. "in N, so the test bearing carries it, plus the 2 kg shaft's weight)"}
 local defect    = param{name = "defect", default = "none", choices = {"none", "outer", "inner", "ball"},
                         doc = "localized defect on the test bearing"}
-local width     = param{name = "defect_width_mm", default = cwru and 0.1778 or 0.3, unit = "mm", min = 0,
-                        doc = "defect width Wd (cwru_de: 0.1778, 0.3556, 0.5334 = 7, 14, 21 mil)"}
-local depth     = param{name = "defect_depth_mm", default = cwru and 0.2794 or 1.0, unit = "mm", min = 0,
-                        doc = "defect depth H (cwru_de: 0.011 in)"}
+local width     = param{name = "defect_width_mm", default = cwru and 0.1778 or mfpt and 0.5 or 0.3, unit = "mm",
+                        min = 0, doc = "defect width Wd (cwru_de: 0.1778, 0.3556, 0.5334 = 7, 14, 21 mil; "
+                                       .. "mfpt: 0.5, not published, 0.3-0.8 documented)"}
+local depth     = param{name = "defect_depth_mm", default = cwru and 0.2794 or mfpt and 0.25 or 1.0, unit = "mm",
+                        min = 0, doc = "defect depth H (cwru_de: 0.011 in; mfpt: 0.25)"}
 local angle     = param{name = "defect_angle_deg", default = -90, unit = "deg",
                         doc = "defect centre; -90 is the middle of the load zone (outer race)"}
-local profile   = param{name = "defect_profile", default = "rect", choices = {"rect", "halfsine"},
-                        doc = "drop across the pit"}
+local profile   = param{name = "defect_profile", default = mfpt and "halfsine" or "rect",
+                        choices = {"rect", "halfsine", "edge"},
+                        doc = "drop across the pit (edge: a gradual entry, re-stressed at the exit edge, physics.md 15.2; mfpt: halfsine)"}
 local clearance = param{name = "clearance_um", default = 10, unit = "um", min = 0, doc = "diametral clearance"}
 local zeta      = param{name = "contact_zeta", default = 0.05, min = 0, doc = "ball contact damping ratio at 5 um"}
 local btype     = param{name = "bearing_type", default = "ball", choices = {"ball", "roller"},
                         doc = "ball, or roller: the cylindrical roller preset of the same envelope (6205 -> NU205)"}
-local slip      = param{name = "slip", default = 0, min = 0, max = 0.2,
-                        doc = "RMS random fluctuation of the cage speed (fraction; 0.01-0.02 is typical)"}
+local slip      = param{name = "slip", default = mfpt and 0.01 or 0, min = 0, max = 0.2,
+                        doc = "RMS random fluctuation of the cage speed (fraction; 0.01-0.02 is typical; mfpt: 0.01)"}
 local seed      = param{name = "seed", default = 1, min = 0, doc = "seed of the random slip"}
+local ecc       = param{name = "eccentricity_um", default = 0, unit = "um", min = 0, max = 50,
+                        doc = "eccentricity of the test bearing's inner raceway on the shaft (physics.md 15.1; "
+                              .. "runout reads twice it; 2-8 um for normal-class bearings)"}
 local sr        = machine.shaft_rate_params()
 local sp_depth  = param{name = "speed_fluctuation", default = 0, min = 0, max = 0.5,
                         doc = "depth of a sinusoidal fluctuation of the motor's speed (fraction)"}
@@ -80,11 +85,18 @@ local sens_f    = param{name = "sensor_resonance_hz", default = cwru and 28000 o
 local sens_zeta = param{name = "sensor_damping", default = 0.03, min = 0, doc = "the accelerometer's damping ratio"}
 local aa_hz     = param{name = "antialias_hz", default = cwru and 4800 or 0, unit = "Hz", min = 0,
                         doc = "the acquisition's anti-alias filter on the accelerometer (4th-order Butterworth; 0: none)"}
-param{name = "noise_rms", default = cwru and 0.3 or 0, unit = "m/s^2", min = 0,
-      doc = "absolute noise floor of the sensor channel, added by hertz run and hertz sweep"}
+param{name = "noise_rms", default = cwru and 0.3 or mfpt and 0.5 or 0, unit = "m/s^2", min = 0,
+      doc = "absolute noise floor of the sensor channel, added by hertz run and hertz sweep (mfpt: 0.5)"}
 
+local hmass     = param{name = "housing_mass_kg", default = mfpt and 4.0 or 0.5, unit = "kg", min = 0.01,
+                        doc = "mass of each bearing housing, what the bearing's impacts accelerate "
+                              .. "(physics.md 15.3; mfpt: 4, a cast pillow block of its size, 2-8 kg)"}
+local Kh        = param{name = "mount_k", default = mfpt and 2e8 or 5e6, unit = "N/m", min = 1,
+                        doc = "stiffness of each housing's mount to ground, per direction (physics.md 15.3; "
+                              .. "a bolted pillow block 1e8-1e9; mfpt: 2e8)"}
+local Ch        = param{name = "mount_c", default = mfpt and 3000 or 200, unit = "N*s/m", min = 0,
+                        doc = "damping of each housing's mount, per direction (mfpt: 3000, 5 % of critical)"}
 local Ks, Cs = 5e7, 300     -- shaft to journal (inner race), N/m, N*s/m
-local Kh, Ch = 5e6, 200     -- housing to ground
 
 local shaft = body{name = "shaft", dofs = {"x", "y", "theta"}, mass = 2.0, inertia = 2e-3}
 motor{name = "motor", dof = shaft.theta, torque = 0, slope = 2.0, speed = rpm(speed),
@@ -103,16 +115,20 @@ end
 
 local function station(tag, with_defects)
   local journal = body{name = "journal_" .. tag, dofs = {"x", "y"}, mass = 0.1}
-  local housing = body{name = "housing_" .. tag, dofs = {"x", "y"}, mass = 0.5}
+  local housing = body{name = "housing_" .. tag, dofs = {"x", "y"}, mass = hmass}
   spring{name = "shaft_" .. tag .. "_x", a = shaft.x, b = journal.x, k = Ks, c = Cs}
   spring{name = "shaft_" .. tag .. "_y", a = shaft.y, b = journal.y, k = Ks, c = Cs}
   spring{name = "mount_" .. tag .. "_x", a = housing.x, k = Kh, c = Ch}
   spring{name = "mount_" .. tag .. "_y", a = housing.y, k = Kh, c = Ch}
   local construct = btype == "roller" and roller_bearing or ball_bearing
-  construct(bearings.with(bearings.as(bearing, btype), {
-    name = "bearing_" .. tag, inner = journal, outer = housing, shaft = shaft.theta,
-    clearance = um(clearance), zeta = zeta, defects = with_defects and defects or {},
-    slip = slip, seed = seed}))
+  local p = {name = "bearing_" .. tag, inner = journal, outer = housing, shaft = shaft.theta,
+             clearance = um(clearance), zeta = zeta, defects = with_defects and defects or {},
+             slip = slip, seed = seed}
+  if with_defects and ecc > 0 then
+    if btype ~= "ball" then error("eccentricity_um: the roller bearing has no eccentricity option; use bearing_type = ball") end
+    p.eccentricity = um(ecc)
+  end
+  construct(bearings.with(bearings.as(bearing, btype), p))
   return journal, housing
 end
 

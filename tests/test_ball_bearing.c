@@ -171,9 +171,9 @@ static void test_envelopes(void) {
   }
 }
 
-static void test_jacobian(const char* profile, const char* ecc_um) {
-  hz_override sets[2] = {{"profile", profile}, {"ecc_um", ecc_um}};
-  hz_model* m = hzt_model("tests/models/bearing_jac.lua", sets, 2);
+static void test_jacobian(const char* profile, const char* ecc_um, const char* wavy_um) {
+  hz_override sets[3] = {{"profile", profile}, {"ecc_um", ecc_um}, {"wavy_um", wavy_um}};
+  hz_model* m = hzt_model("tests/models/bearing_jac.lua", sets, 3);
   hz_error err = {0};
   hz_data* d = hz_data_new(m, &err);
   double* y = calloc((size_t)m->nstate, sizeof *y);
@@ -204,8 +204,8 @@ static void test_jacobian(const char* profile, const char* ecc_um) {
   CHECK(rep.worst_rel < 1e-5 && rep.missing == 0, "%s: worst %.3g at d %s / d %s, %d missing", profile,
         rep.worst_rel, hz_state_name(m, rep.worst_row, rn, 96), hz_state_name(m, rep.worst_col, cn, 96),
         rep.missing);
-  printf("  --  FD Jacobian, %s defects, eccentricity %s um, %g balls loaded, 3 on defects: worst rel. "
-         "diff %.2g\n", profile, ecc_um, eo[2], rep.worst_rel);
+  printf("  --  FD Jacobian, %s defects, eccentricity %s um, waviness %s um, %g balls loaded, 3 on "
+         "defects: worst rel. diff %.2g\n", profile, ecc_um, wavy_um, eo[2], rep.worst_rel);
   free(y);
   hz_data_free(d);
   hz_model_free(m);
@@ -351,15 +351,96 @@ static void test_eccentricity(void) {
          worst, -up[1], -down[1]);
 }
 
+/* The outer raceway's waviness read back through the contact law (physics.md 15.4): one ball, the
+ * ring pressed 20 um towards it wherever it is, so the force is K (20 um + w(phi))^1.5 and w comes
+ * back from it.  Its RMS over a turn is the one asked for, it has no order 0, 1 or above the
+ * highest, and the orders' amplitudes fall as 1/l: the mean square of orders 2-3 is
+ * (1/4 + 1/9) / sum_{l=2..24} 1/l^2 of the whole. */
+static void test_waviness(void) {
+  hz_override sets[2] = {{"wavy_um", "0.5"}, {"orders", "24"}};
+  hz_model* m = hzt_model("tests/models/bearing_wavy.lua", sets, 2);
+  hz_error err = {0};
+  hz_data* d = hz_data_new(m, &err);
+  double* yv = calloc((size_t)m->nstate, sizeof *yv);
+  enum { N = 512 };
+  double w[N], ki, ko;
+  double K = hze_ball_bearing_stiffness(7.94e-3, 39.04e-3, 0, 0.52, 0.52, 206e9, 0.3, 0, &ki, &ko);
+  double cage = 0.5 * (1 - 7.94 / 39.04);
+  for (int j = 0; j < N; j++) {
+    double phi = 2 * M_PI * j / N, f[2];
+    yv[0] = 20e-6 * cos(phi);
+    yv[1] = 20e-6 * sin(phi);
+    hz_channels(m, d, phi / (cage * 150.0), yv, f);
+    w[j] = pow(hypot(f[0], f[1]) / K, 2.0 / 3.0) - 20e-6;
+  }
+  double ms = 0, lo = 0, bad = 0;
+  for (int l = 0; l < N / 2; l++) {
+    double c = 0, s = 0;
+    for (int j = 0; j < N; j++) {
+      c += w[j] * cos(2 * M_PI * l * j / N);
+      s += w[j] * sin(2 * M_PI * l * j / N);
+    }
+    double p = (l == 0 ? 1.0 : 2.0) * (c * c + s * s) / ((double)N * N); /* mean square of order l */
+    ms += p;
+    if (l == 2 || l == 3) lo += p;
+    if (l < 2 || l > 24) bad += p;
+  }
+  double sum = 0;
+  for (int l = 2; l <= 24; l++) sum += 1.0 / (l * l);
+  CHECK_REL(sqrt(ms), 0.5e-6, 1e-3, "RMS of the outer raceway's waviness over a turn (m)");
+  CHECK_REL(lo / ms, (0.25 + 1.0 / 9) / sum, 1e-3, "orders 2-3's share of the mean square (1/l amplitudes)");
+  CHECK(bad < 1e-6 * ms, "orders 0, 1 and above 24 hold %.3g of the mean square", bad / ms);
+  printf("  --  outer raceway waviness: RMS %.4f um, orders 2-3 %.4f of it (1/l: %.4f), outside %.1e\n",
+         sqrt(ms) * 1e6, lo / ms, (0.25 + 1.0 / 9) / sum, bad / ms);
+  free(yv);
+  hz_data_free(d);
+  hz_model_free(m);
+}
+
+/* The edge profile (physics.md 15.2) read back the same way: a 1 mm pit at 0 rad on the outer race,
+ * the ball moving in +phi.  Drop D u^2, u = (x + h) / 2h from the entry edge, D the ball's sagitta
+ * over the pit; at the exit edge the full D, just past it none. */
+static void test_edge_profile(void) {
+  hz_override sets[2] = {{"wavy_um", "0"}, {"pit_mm", "0.5"}};
+  hz_model* m = hzt_model("tests/models/bearing_wavy.lua", sets, 2);
+  hz_error err = {0};
+  hz_data* d = hz_data_new(m, &err);
+  double* yv = calloc((size_t)m->nstate, sizeof *yv);
+  double ki, ko, K = hze_ball_bearing_stiffness(7.94e-3, 39.04e-3, 0, 0.52, 0.52, 206e9, 0.3, 0, &ki, &ko);
+  double cage = 0.5 * (1 - 7.94 / 39.04), rb = 3.97e-3, W = 0.5e-3;
+  double D = rb - sqrt(rb * rb - W * W / 4), h = W / (39.04e-3 + 7.94e-3);
+  const double xs[] = {-1.001, -0.5, 0.0, 0.5, 0.999, 1.001};
+  for (int k = 0; k < 6; k++) {
+    double phi = xs[k] * h, f[2];
+    yv[0] = 20e-6 * cos(phi);
+    yv[1] = 20e-6 * sin(phi);
+    hz_channels(m, d, phi / (cage * 150.0), yv, f);
+    double drop = 20e-6 - pow(hypot(f[0], f[1]) / K, 2.0 / 3.0);
+    double u = (xs[k] + 1) / 2, want = fabs(xs[k]) > 1 ? 0.0 : D * u * u;
+    CHECK(fabs(drop - want) < 1e-3 * D, "edge pit at x = %+.3f h: drop %.4g um, want %.4g um", xs[k],
+          drop * 1e6, want * 1e6);
+  }
+  printf("  --  edge profile: drop D u^2 from the entry edge to D = %.3f um at the exit, then none\n", D * 1e6);
+  free(yv);
+  hz_data_free(d);
+  hz_model_free(m);
+}
+
 int main(void) {
   test_stiffness();
   test_statics();
   test_energy();
-  test_jacobian("halfsine", "0");
-  test_jacobian("rect", "0");
-  test_jacobian("halfsine", "3");
-  test_jacobian("rect", "3");
+  test_jacobian("halfsine", "0", "0");
+  test_jacobian("rect", "0", "0");
+  test_jacobian("halfsine", "3", "0");
+  test_jacobian("rect", "3", "0");
+  test_jacobian("edge", "0", "0");
+  test_jacobian("edge", "3", "0");
+  test_jacobian("halfsine", "0", "0.3");
+  test_jacobian("edge", "3", "0.3");
   test_eccentricity();
+  test_waviness();
+  test_edge_profile();
   test_bad_input();
   test_race_curvature();
   test_kinematics();

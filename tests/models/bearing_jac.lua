@@ -3,8 +3,9 @@
 -- ball defect (smooth or rect profile).
 local bearings = require "bearings"
 model "bearing_jac"
-local profile = param{name = "profile", default = "halfsine", choices = {"halfsine", "rect"}}
+local profile = param{name = "profile", default = "halfsine", choices = {"halfsine", "rect", "edge"}}
 local ecc = param{name = "ecc_um", default = 0, unit = "um", doc = "the inner raceway's eccentricity"}
+local wavy = param{name = "wavy_um", default = 0, unit = "um", doc = "RMS waviness of both races and the balls"}
 local th0 = 0.7                         -- initial shaft angle
 local g = bearings.get("6304")
 local cage = 0.5 * (1 - g.ball_diameter / g.pitch_diameter)
@@ -15,7 +16,8 @@ local w = mm(1.5)
 local shaft = body{name = "shaft", dofs = {"x", "y", "theta"}, mass = 0.3, inertia = 1e-4}
 local house = body{name = "house", dofs = {"x", "y"}, mass = 0.5}
 ball_bearing(bearings.with("6304", {name = "b", inner = shaft, outer = house, shaft = shaft.theta,
-  clearance = um(4), cage_phase = phase, eccentricity = um(ecc), eccentricity_phase = 0.4, defects = {
+  clearance = um(4), cage_phase = phase, eccentricity = um(ecc), eccentricity_phase = 0.4,
+  waviness_outer = um(wavy), waviness_inner = um(wavy), waviness_ball = um(wavy), waviness_orders = 40, defects = {
     -- ball 1 a third of the way into an outer-race pit
     {race = "outer", width = w, depth = mm(1), angle = phi(1) + 0.3 * w / (g.pitch_diameter + g.ball_diameter), profile = profile},
     -- ball 2 inside an inner-race pit (which turns with the shaft)
