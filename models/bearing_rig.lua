@@ -58,9 +58,9 @@ local depth     = param{name = "defect_depth_mm", default = cwru and 0.2794 or m
                         min = 0, doc = "defect depth H (cwru_de: 0.011 in; mfpt: 0.25)"}
 local angle     = param{name = "defect_angle_deg", default = -90, unit = "deg",
                         doc = "defect centre; -90 is the middle of the load zone (outer race)"}
-local profile   = param{name = "defect_profile", default = mfpt and "halfsine" or "rect",
+local profile   = param{name = "defect_profile", default = mfpt and "edge" or "rect",
                         choices = {"rect", "halfsine", "edge"},
-                        doc = "drop across the pit (edge: a gradual entry, re-stressed at the exit edge, physics.md 15.2; mfpt: halfsine)"}
+                        doc = "drop across the pit (edge: a gradual entry, re-stressed at the exit edge, physics.md 15.2; mfpt: edge)"}
 local clearance = param{name = "clearance_um", default = 10, unit = "um", min = 0, doc = "diametral clearance"}
 local zeta      = param{name = "contact_zeta", default = 0.05, min = 0, doc = "ball contact damping ratio at 5 um"}
 local btype     = param{name = "bearing_type", default = "ball", choices = {"ball", "roller"},
@@ -68,9 +68,14 @@ local btype     = param{name = "bearing_type", default = "ball", choices = {"bal
 local slip      = param{name = "slip", default = mfpt and 0.01 or 0, min = 0, max = 0.2,
                         doc = "RMS random fluctuation of the cage speed (fraction; 0.01-0.02 is typical; mfpt: 0.01)"}
 local seed      = param{name = "seed", default = 1, min = 0, doc = "seed of the random slip"}
-local ecc       = param{name = "eccentricity_um", default = 0, unit = "um", min = 0, max = 50,
+local wavy      = param{name = "waviness_um", default = mfpt and 0.3 or 0, unit = "um", min = 0, max = 5,
+                        doc = "RMS waviness and roughness of both bearings' races and balls (physics.md 15.4; "
+                              .. "0.05-1 um; mfpt: 0.3)"}
+local curv      = param{name = "race_curvature", default = mfpt and 1 or 0, min = 0, max = 1,
+                        doc = "1: the pit's drop corrected for the race's curvature (physics.md 3.4; mfpt: 1)"}
+local ecc       = param{name = "eccentricity_um", default = mfpt and 4 or 0, unit = "um", min = 0, max = 50,
                         doc = "eccentricity of the test bearing's inner raceway on the shaft (physics.md 15.1; "
-                              .. "runout reads twice it; 2-8 um for normal-class bearings)"}
+                              .. "runout reads twice it; 2-8 um for normal-class bearings; mfpt: 4)"}
 local sr        = machine.shaft_rate_params()
 local sp_depth  = param{name = "speed_fluctuation", default = 0, min = 0, max = 0.5,
                         doc = "depth of a sinusoidal fluctuation of the motor's speed (fraction)"}
@@ -85,8 +90,9 @@ local sens_f    = param{name = "sensor_resonance_hz", default = cwru and 28000 o
 local sens_zeta = param{name = "sensor_damping", default = 0.03, min = 0, doc = "the accelerometer's damping ratio"}
 local aa_hz     = param{name = "antialias_hz", default = cwru and 4800 or 0, unit = "Hz", min = 0,
                         doc = "the acquisition's anti-alias filter on the accelerometer (4th-order Butterworth; 0: none)"}
-param{name = "noise_rms", default = cwru and 0.3 or mfpt and 0.5 or 0, unit = "m/s^2", min = 0,
-      doc = "absolute noise floor of the sensor channel, added by hertz run and hertz sweep (mfpt: 0.5)"}
+param{name = "noise_rms", default = cwru and 0.3 or mfpt and 3.0 or 0, unit = "m/s^2", min = 0,
+      doc = "absolute noise floor of the sensor channel, added by hertz run and hertz sweep (mfpt: 3.0, the "
+            .. "rig's broadband background, docs/realism.md)"}
 
 local hmass     = param{name = "housing_mass_kg", default = mfpt and 4.0 or 0.5, unit = "kg", min = 0.01,
                         doc = "mass of each bearing housing, what the bearing's impacts accelerate "
@@ -124,6 +130,11 @@ local function station(tag, with_defects)
   local p = {name = "bearing_" .. tag, inner = journal, outer = housing, shaft = shaft.theta,
              clearance = um(clearance), zeta = zeta, defects = with_defects and defects or {},
              slip = slip, seed = seed}
+  if curv > 0 then p.race_curvature = true end
+  if wavy > 0 then
+    if btype ~= "ball" then error("waviness_um: the roller bearing has no waviness option; use bearing_type = ball") end
+    p.waviness_outer, p.waviness_inner, p.waviness_ball = um(wavy), um(wavy), um(wavy)
+  end
   if with_defects and ecc > 0 then
     if btype ~= "ball" then error("eccentricity_um: the roller bearing has no eccentricity option; use bearing_type = ball") end
     p.eccentricity = um(ecc)

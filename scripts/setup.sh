@@ -8,7 +8,7 @@ PACKAGES=(build-essential cmake pkg-config libsundials-dev libsuitesparse-dev li
           libyaml-dev libfftw3-dev libhdf5-dev liblapacke-dev liblapack-dev libopenblas-dev libopenmpi-dev
           openmpi-bin gnuplot-nox python3 python3-numpy python3-h5py python3-scipy python3-yaml python3-numba
           python3-dev python3-setuptools python3-wheel python3-pip python3-venv python3-pytest
-          python3-matplotlib
+          python3-matplotlib python3-sklearn
           clang libclang-rt-14-dev)  # clang: ASan + UBSan (make test-asan) and libFuzzer (make fuzz)
 
 missing=()

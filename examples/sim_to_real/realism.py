@@ -93,7 +93,7 @@ def main(argv):
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--figure", default=None, help="PNG of the overlaid envelope spectra")
     ap.add_argument("--json", default=None, help="write the features and the agreement here")
-    ap.add_argument("--t-end", type=float, default=2.1, help="twin's run length, s (0.1 s settle)")
+    ap.add_argument("--t-end", type=float, default=1.1, help="twin run length, s (0.1 s settle: 1 s kept)")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--set", action="append", default=[], help="KEY=VALUE for every twin")
     a = ap.parse_args(argv)

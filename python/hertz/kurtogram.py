@@ -82,11 +82,14 @@ def _band_sk(X: np.ndarray, k0: int, k1: int) -> float:
 
 
 def fast_kurtogram(x: np.ndarray, fs: float, levels: int = 7, fmin: float = 0.0,
-                   fmin_edge: str = "hi") -> Kurtogram:
+                   fmin_edge: str = "hi", min_samples: int = 256) -> Kurtogram:
     """The fast kurtogram of `x` sampled at `fs` (Hz) down to level `levels` (2**levels bands of
     fs / 2**(levels+1) each); bands that end below `fmin` (fmin_edge "hi"), or that start below
     it ("lo"), are left out of the choice (the shaft and its harmonics are not what the envelope
-    is for).  Returns the band of largest SK."""
+    is for).  Bands whose complex envelope has fewer than `min_samples` samples (a band of
+    width B over a record of T s has B T) are mapped but not chosen: their SK is too uncertain
+    (its standard deviation for Gaussian noise is about 2 / sqrt(B T)).  Returns the band of
+    largest SK."""
     if fmin_edge not in ("hi", "lo"):
         raise ValueError("fmin_edge is 'hi' or 'lo', got %r" % (fmin_edge,))
     if not (fs > 0 and np.isfinite(fs)):
@@ -108,6 +111,8 @@ def fast_kurtogram(x: np.ndarray, fs: float, levels: int = 7, fmin: float = 0.0,
             row[i] = _band_sk(X, k0, k1)
             lo, hi = i * nyq / nb, (i + 1) * nyq / nb
             if (hi if fmin_edge == "hi" else lo) < fmin or (fmin_edge == "hi" and hi == fmin):
+                continue
+            if k1 - k0 < min_samples and best is not None:
                 continue
             if best is None or row[i] > best[0]:
                 best = (row[i], label, lo, hi)
