@@ -27,6 +27,14 @@
  * with psi a seeded band-limited random walk (slip_process.h), so the cage speed fluctuates by
  * `slip` RMS; each ball also wanders in its pocket by `ball_jitter` RMS, and a ball's spin follows
  * the cage's.  Both are smooth tables built here, so the RHS stays deterministic and C1.
+ *
+ * What a measured bearing adds (physics.md 15; all off by default): the inner raceway's
+ * `eccentricity` on its shaft, turning with it (the races press together once per revolution:
+ * the fr family of an outer-race fault comes from the contact law); the `edge` pit profile, a
+ * gradual entry and a re-stressing at the exit edge (Sawalhi & Randall 2011); and the random
+ * waviness of the raceways and of each ball (`waviness_outer`, `waviness_inner`,
+ * `waviness_ball`, orders 2 to `waviness_orders` with 1/order amplitudes), the distributed
+ * excitation that makes a healthy bearing sound like one.  Each adds to the ball's deflection.
  */
 #include <math.h>
 #include <stdlib.h>
