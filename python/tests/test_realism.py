@@ -127,6 +127,11 @@ def test_reads_a_hertz_run(cli, tmp_path):
     assert ft["BPFO_ratio"] > 5 * ft["BPFI_ratio"]
     with pytest.raises(KeyError, match="has no channel 'nope'"):
         realism.load(str(out), channel="nope")
+    npy = tmp_path / "o.npy"
+    cli("run", "models/bearing_rig.lua", "--set", "preset=mfpt", "--set", "defect=outer",
+        "--set", "radial_load_lbf=100", "--t-end", "0.4", "--out", npy, "--quiet")
+    same = realism.load(str(npy))
+    assert np.array_equal(same.x, sig.x) and same.fs == sig.fs  # CSV and NPY: the same record
 
 
 def test_rejects_unknown_formats(tmp_path):
