@@ -27,6 +27,14 @@
  * with psi a seeded band-limited random walk (slip_process.h), so the cage speed fluctuates by
  * `slip` RMS; each ball also wanders in its pocket by `ball_jitter` RMS, and a ball's spin follows
  * the cage's.  Both are smooth tables built here, so the RHS stays deterministic and C1.
+ *
+ * What a measured bearing adds (physics.md 15; all off by default): the inner raceway's
+ * `eccentricity` on its shaft, turning with it (the races press together once per revolution:
+ * the fr family of an outer-race fault comes from the contact law); the `edge` pit profile, a
+ * gradual entry and a re-stressing at the exit edge (Sawalhi & Randall 2011); and the random
+ * waviness of the raceways and of each ball (`waviness_outer`, `waviness_inner`,
+ * `waviness_ball`, orders 2 to `waviness_orders` with 1/order amplitudes), the distributed
+ * excitation that makes a healthy bearing sound like one.  Each adds to the ball's deflection.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -34,6 +42,7 @@
 #include "hertz_element.h"
 #include "rolling_bearing.h"
 #include "slip_process.h"
+#include "waviness.h"
 
 /* a defect record: the fields both bearings have (HZU_PIT_*), then this one's */
 enum {
@@ -49,16 +58,18 @@ static const hze_param defect_fields[D_NFIELD] = {
                  "depth H", NULL, 0},
     [HZU_PIT_ANGLE] = {"angle", HZE_REAL, "rad", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
                  "centre: outer race, fixed; inner race, at t = 0 (turns with the shaft); ball, spin phase", NULL, 0},
-    [HZU_PIT_PROFILE] = {"profile", HZE_ENUM, "", 0, 0, 0, 0, "rect|halfsine|step",
-                   "drop across the pit: the seed's step with C1 edges 0.1 % of the pit wide, "
-                   "half-sine, or the exact step", NULL, 0},
+    [HZU_PIT_PROFILE] = {"profile", HZE_ENUM, "", 0, 0, 0, 0, "rect|halfsine|step|edge",
+                   "drop across the pit: the reference paper's step with C1 edges 0.1 % of the pit "
+                   "wide, half-sine, the exact step, or edge (a gradual entry, re-stressed at the "
+                   "exit edge)", NULL, 0},
     [D_BALL] = {"ball", HZE_INT, "", 1, 1, 1000, 0, NULL, "which ball (ball defects), 1-based", NULL, 0},
 };
 
 enum {
   P_INNER, P_OUTER, P_SHAFT, P_SPEED, P_NB, P_DB, P_DM, P_ALPHA, P_FI, P_FO, P_CLEARANCE,
   P_METHOD, P_K, P_E, P_NU, P_RHO, P_ZETA, P_DELTA0, P_C, P_CLIP, P_PHASE, P_DEFECTS, P_CURVATURE,
-  P_SLIP, P_SLIP_REVS, P_JITTER, P_SEED, P_OUTER_SHAFT,
+  P_SLIP, P_SLIP_REVS, P_JITTER, P_SEED, P_OUTER_SHAFT, P_ECC, P_ECC_PHASE,
+  P_WAVY_O, P_WAVY_I, P_WAVY_B, P_WAVY_L,
   NPARAM
 };
 
@@ -115,6 +126,20 @@ static const hze_param params[NPARAM] = {
     [P_OUTER_SHAFT] = {"outer_shaft", HZE_DOF, "", 0, 0, 0, HZE_MAY_BE_GROUND, NULL,
                        "rotation carrying the outer race (a planet bearing: the planet's theta); "
                        "omitted: the outer race does not turn", NULL, 0},
+    [P_ECC] = {"eccentricity", HZE_REAL, "m", 0, 0, 1e-3, 0, NULL,
+               "eccentricity of the inner raceway on the shaft, turning with it (the radial runout "
+               "reads twice it; ISO 492 normal class: runout 10-15 um for 18-50 mm bores)", NULL, 0},
+    [P_ECC_PHASE] = {"eccentricity_phase", HZE_REAL, "rad", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
+                     "direction of the eccentricity at theta_s = 0", NULL, 0},
+    [P_WAVY_O] = {"waviness_outer", HZE_REAL, "m", 0, 0, 1e-4, 0, NULL,
+                  "RMS waviness and roughness of the outer raceway (0.05-1 um; physics.md 15.4)", NULL, 0},
+    [P_WAVY_I] = {"waviness_inner", HZE_REAL, "m", 0, 0, 1e-4, 0, NULL,
+                  "RMS waviness and roughness of the inner raceway", NULL, 0},
+    [P_WAVY_B] = {"waviness_ball", HZE_REAL, "m", 0, 0, 1e-4, 0, NULL,
+                  "RMS waviness and roughness of each ball (each its own)", NULL, 0},
+    [P_WAVY_L] = {"waviness_orders", HZE_INT, "", 200, 2, 2000, 0, NULL,
+                  "highest waviness order (orders 2 to it, amplitude ~ 1/order): wavelengths down to "
+                  "about the contact's width", NULL, 0},
 };
 
 typedef struct bearing {
@@ -132,6 +157,11 @@ typedef struct bearing {
   double slip, jitter;
   hzu_slip walk; /* the cage's phase wander, rad of shaft angle (off: walk.n == 0) */
   hzu_slip* jit; /* (nb) each ball's wander in its pocket, rad, or NULL */
+  double ecc, ecc_phase; /* the inner raceway's eccentricity on the shaft (physics.md 15.1) */
+  int wavy;              /* any waviness (physics.md 15.4) */
+  hzu_slip wo, wi;       /* raceway waviness, functions of the angle on the race */
+  hzu_slip* wb;          /* (nb) each ball's, of its spin phase, or NULL */
+  double wavy_rms[3];
 } bearing;
 
 /* ---- contact stiffness (physics.md 3.1) ------------------------------------------------- */
@@ -223,6 +253,8 @@ static int declare(hze_build* b, void** impl) {
   s->spin = (s->dm / (2 * s->db)) * (1 - s->gamma * s->gamma);
   s->phase = hze_real(b, P_PHASE);
   s->clip = hze_bool(b, P_CLIP);
+  s->ecc = hze_real(b, P_ECC);
+  s->ecc_phase = hze_real(b, P_ECC_PHASE);
   int method = hze_enum(b, P_METHOD);
   double E = hze_real(b, P_E), nu = hze_real(b, P_NU);
   if (method == 2) {
@@ -264,6 +296,25 @@ static int declare(hze_build* b, void** impl) {
       if (hze_account(b, 2 * (size_t)s->jit[i].n, sizeof(double))) return 1;
     }
   }
+  /* waviness: physics.md 15.4 */
+  int lmax = hze_int(b, P_WAVY_L);
+  s->wavy_rms[0] = hze_real(b, P_WAVY_O);
+  s->wavy_rms[1] = hze_real(b, P_WAVY_I);
+  s->wavy_rms[2] = hze_real(b, P_WAVY_B);
+  if (hzu_waviness(&s->wo, s->wavy_rms[0], lmax, hzu_slip_seed(seed, hze_name(b), 1000)) ||
+      hzu_waviness(&s->wi, s->wavy_rms[1], lmax, hzu_slip_seed(seed, hze_name(b), 1001)))
+    return hze_fail(b, -1, "out of memory");
+  if (hze_account(b, 2 * (size_t)(s->wo.n + s->wi.n), sizeof(double))) return 1;
+  if (s->wavy_rms[2] > 0) {
+    s->wb = hze_alloc(b, (size_t)s->nb, sizeof *s->wb);
+    if (!s->wb) return 1;
+    for (int i = 0; i < s->nb; i++) {
+      if (hzu_waviness(&s->wb[i], s->wavy_rms[2], lmax, hzu_slip_seed(seed, hze_name(b), 1002 + (uint64_t)i)))
+        return hze_fail(b, -1, "out of memory");
+      if (hze_account(b, 2 * (size_t)s->wb[i].n, sizeof(double))) return 1;
+    }
+  }
+  s->wavy = s->wo.n || s->wi.n || s->wb;
   hze_output(b, "fx", "N");
   hze_output(b, "fy", "N");
   hze_output(b, "balls_in_contact", "");
@@ -281,6 +332,11 @@ static void destroy(void* impl) {
   if (s->jit)
     for (int i = 0; i < s->nb; i++) hzu_slip_free(&s->jit[i]);
   free(s->jit);
+  hzu_slip_free(&s->wo);
+  hzu_slip_free(&s->wi);
+  if (s->wb)
+    for (int i = 0; i < s->nb; i++) hzu_slip_free(&s->wb[i]);
+  free(s->wb);
   free(s);
 }
 
@@ -293,6 +349,7 @@ static void destroy(void* impl) {
  * only, so d/d tho of a drop is minus its d/d th. */
 typedef struct cage_state {
   double th, tho, rel, base, c0, s0, dphi, spin_th, spin_rate;
+  double ce, se; /* direction of the inner raceway's eccentricity, th + ecc_phase */
 } cage_state;
 
 /* Total defect drop of ball i at its angle phi (phi advancing by dphi per shaft radian), and its
@@ -342,6 +399,10 @@ static void cage_at(const bearing* s, const hze_eval* ev, cage_state* k) {
   }
   k->c0 = cos(k->base);
   k->s0 = sin(k->base);
+  if (s->ecc > 0) {
+    k->ce = cos(k->th + s->ecc_phase);
+    k->se = sin(k->th + s->ecc_phase);
+  }
 }
 
 /* The ball's own wander in its pocket (physics.md 12.1): turns its direction, its angle and its
@@ -356,6 +417,34 @@ static double ball_wander(const bearing* s, const cage_state* k, int i, ball* b,
   b->c = c;
   b->dphi += de;
   return phi + e;
+}
+
+/* Waviness (physics.md 15.4): material the raceways and the ball add to ball i's deflection at its
+ * angle phi, and its derivatives with respect to the shaft and outer-race angles. */
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+static double ball_waviness(const bearing* s, const cage_state* k, int i, double phi, double dphi,
+                            double* dth, double* dtho) {
+  double d, w = 0.0;
+  *dth = *dtho = 0.0;
+  if (s->wo.n) { /* the outer race's point under the ball: phi - tho */
+    w += hzu_slip_eval(&s->wo, phi - k->tho, &d);
+    *dth += d * dphi;
+    *dtho -= d * dphi;
+  }
+  if (s->wi.n) { /* the inner race's: phi - th */
+    w += hzu_slip_eval(&s->wi, phi - k->th, &d);
+    *dth += d * (dphi - 1.0);
+    *dtho += d * (1.0 - dphi);
+  }
+  if (s->wb) { /* the ball's points facing the outer race and, half a turn on, the inner */
+    double d2;
+    w += hzu_slip_eval(&s->wb[i], k->spin_th, &d) + hzu_slip_eval(&s->wb[i], k->spin_th + M_PI, &d2);
+    *dth += (d + d2) * k->spin_rate;
+    *dtho -= (d + d2) * k->spin_rate;
+  }
+  return w;
 }
 
 /* the per-ball kernel of forces, jacobian and outputs: inlined into each (a call per ball costs
@@ -380,6 +469,18 @@ static inline void ball_state(const bearing* s, const hze_eval* ev, const cage_s
   b->drate_dth = b->dphi * (-dvx * b->s + dvy * b->c);
   b->ddelta_dtho = (1.0 - b->dphi) * (-dx * b->s + dy * b->c) + dd;
   b->drate_dtho = (1.0 - b->dphi) * (-dvx * b->s + dvy * b->c);
+  if (s->ecc > 0) { /* the raceway's centre at e (cos, sin)(th + phase) from the journal's */
+    double sn = b->s * k->ce - b->c * k->se; /* sin(phi - th - phase) */
+    b->delta += s->ecc * (b->c * k->ce + b->s * k->se);
+    b->ddelta_dth += s->ecc * sn * (1.0 - b->dphi);
+    b->ddelta_dtho -= s->ecc * sn * (1.0 - b->dphi);
+  }
+  if (s->wavy) {
+    double wth, wtho;
+    b->delta += ball_waviness(s, k, i, phi, b->dphi, &wth, &wtho);
+    b->ddelta_dth += wth;
+    b->ddelta_dtho += wtho;
+  }
   b->loaded = 0;
   b->q = 0.0;
   if (b->delta > 0) {
@@ -465,6 +566,10 @@ static void metadata(const void* impl, const hze_eval* ev, hze_meta* m) {
   hze_meta_real(m, "c_contact", s->c, "N*s/m");
   if (s->slip > 0) hze_meta_real(m, "slip", s->slip, "");
   if (s->jitter > 0) hze_meta_real(m, "ball_jitter", s->jitter, "rad");
+  if (s->ecc > 0) hze_meta_real(m, "eccentricity", s->ecc, "m");
+  if (s->wo.n) hze_meta_real(m, "waviness_outer", s->wavy_rms[0], "m");
+  if (s->wi.n) hze_meta_real(m, "waviness_inner", s->wavy_rms[1], "m");
+  if (s->wb) hze_meta_real(m, "waviness_ball", s->wavy_rms[2], "m");
   hzu_pits_describe(m, s->def, s->ndef, "ball");
 }
 

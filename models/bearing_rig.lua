@@ -18,13 +18,22 @@
 -- (`motor_load_hp`), EDM pits of 0.007-0.021 in, the accelerometer at 12 o'clock on the motor's
 -- drive-end housing, sampled at 12 kHz.
 --   hertz run models/bearing_rig.lua --set preset=cwru_de --set motor_load_hp=2 --set defect=inner
+--
+-- preset = "mfpt": the MFPT bearing-fault rig (docs/realism.md): the `MFPT` bearing (8 balls of
+-- 5.969 mm on a 31.623 mm pitch circle), 25 Hz (1500 rpm), a radial load on the test bearing of
+-- `radial_load_lbf` (0-300 lbf), sampled at 48,828 Hz, the accelerometer on the test housing.
+--   hertz run models/bearing_rig.lua --set preset=mfpt --set radial_load_lbf=200 --set defect=outer
 local bearings = require "bearings"
 local machine = require "machine"
 model "bearing_rig"
 
-local preset    = param{name = "preset", default = "none", choices = {"none", "cwru_de"},
+local preset    = param{name = "preset", default = "none", choices = {"none", "cwru_de", "mfpt"},
                         doc = "none, or the public drive-end rig (sets the defaults below)"}
 local cwru = preset == "cwru_de"
+local mfpt = preset == "mfpt"
+local LBF = 4.4482216152605  -- N per lbf
+local lbf       = param{name = "radial_load_lbf", default = 200, unit = "lbf", min = 0, max = 1000,
+                        doc = "mfpt: radial load on the test bearing (0-300 lbf on the rig); sets radial_load_N"}
 local hp        = param{name = "motor_load_hp", default = 0, unit = "hp", min = 0, max = 3,
                         doc = "cwru_de: dynamometer load, sets the speed (1797, 1772, 1750, 1730 rpm at 0-3 hp)"}
 local function cwru_rpm(h) -- the rig's published speeds, linear between them
@@ -32,31 +41,44 @@ local function cwru_rpm(h) -- the rig's published speeds, linear between them
   local i = math.min(math.floor(h), 2)
   return t[i + 1] + (t[i + 2] - t[i + 1]) * (h - i)
 end
-local bearing   = param{name = "bearing", default = "6205", choices = bearings.names(),
-                        doc = "bearing preset (models/lib/bearings.lua; its type follows the name) -- "
+local bearing   = param{name = "bearing", default = mfpt and "MFPT" or "6205", choices = bearings.names(),
+                        doc = "bearing preset (models/lib/bearings.lua; its type follows the name; mfpt: MFPT) -- "
                               .. bearings.describe()}
 local speed     = param{name = "speed_rpm", default = cwru and cwru_rpm(hp) or 1500, unit = "rpm", min = 1,
                         doc = "shaft speed"}
-local load      = param{name = "radial_load_N", default = 1000, unit = "N", min = 0,
-                        doc = "radial load on the shaft, shared by the two bearings"}
+local load      = param{name = "radial_load_N", default = mfpt and 2 * lbf * LBF + 2.0 * 9.80665 or 1000,
+                        unit = "N", min = 0,
+                        doc = "radial load on the shaft, shared by the two bearings (mfpt: twice radial_load_lbf "
+                              .. "in N, so the test bearing carries it, plus the 2 kg shaft's weight)"}
 local defect    = param{name = "defect", default = "none", choices = {"none", "outer", "inner", "ball"},
                         doc = "localized defect on the test bearing"}
-local width     = param{name = "defect_width_mm", default = cwru and 0.1778 or 0.3, unit = "mm", min = 0,
-                        doc = "defect width Wd (cwru_de: 0.1778, 0.3556, 0.5334 = 7, 14, 21 mil)"}
-local depth     = param{name = "defect_depth_mm", default = cwru and 0.2794 or 1.0, unit = "mm", min = 0,
-                        doc = "defect depth H (cwru_de: 0.011 in)"}
+local width     = param{name = "defect_width_mm", default = cwru and 0.1778 or mfpt and 0.5 or 0.3, unit = "mm",
+                        min = 0, doc = "defect width Wd (cwru_de: 0.1778, 0.3556, 0.5334 = 7, 14, 21 mil; "
+                                       .. "mfpt: 0.5, not published, 0.3-0.8 documented)"}
+local depth     = param{name = "defect_depth_mm", default = cwru and 0.2794 or mfpt and 0.25 or 1.0, unit = "mm",
+                        min = 0, doc = "defect depth H (cwru_de: 0.011 in; mfpt: 0.25)"}
 local angle     = param{name = "defect_angle_deg", default = -90, unit = "deg",
                         doc = "defect centre; -90 is the middle of the load zone (outer race)"}
-local profile   = param{name = "defect_profile", default = "rect", choices = {"rect", "halfsine", "step"},
-                        doc = "drop across the pit: rect (a step with C1 edges), halfsine, or step (the exact step)"}
+local profile   = param{name = "defect_profile", default = mfpt and "edge" or "rect",
+                        choices = {"rect", "halfsine", "step", "edge"},
+                        doc = "drop across the pit: rect (a step with C1 edges), halfsine, step (the exact step), "
+                              .. "or edge (a gradual entry, re-stressed at the exit edge, physics.md 15.2; mfpt: edge)"}
 local clearance = param{name = "clearance_um", default = 10, unit = "um", min = 0, doc = "diametral clearance"}
 local zeta      = param{name = "contact_zeta", default = 0.05, min = 0, doc = "ball contact damping ratio at 5 um"}
 local btype     = param{name = "bearing_type", default = "auto", choices = {"auto", "ball", "roller"},
                         doc = "auto: the type of the `bearing` preset; ball or roller: the preset of that "
                               .. "type with the same envelope (6205 -> NU205), an error when there is none"}
-local slip      = param{name = "slip", default = 0, min = 0, max = 0.2,
-                        doc = "RMS random fluctuation of the cage speed (fraction; 0.01-0.02 is typical)"}
+local slip      = param{name = "slip", default = mfpt and 0.01 or 0, min = 0, max = 0.2,
+                        doc = "RMS random fluctuation of the cage speed (fraction; 0.01-0.02 is typical; mfpt: 0.01)"}
 local seed      = param{name = "seed", default = 1, min = 0, doc = "seed of the random slip"}
+local wavy      = param{name = "waviness_um", default = mfpt and 0.3 or 0, unit = "um", min = 0, max = 5,
+                        doc = "RMS waviness and roughness of both bearings' races and balls (physics.md 15.4; "
+                              .. "0.05-1 um; mfpt: 0.3)"}
+local curv      = param{name = "race_curvature", default = mfpt and 1 or 0, min = 0, max = 1,
+                        doc = "1: the pit's drop corrected for the race's curvature (physics.md 3.4; mfpt: 1)"}
+local ecc       = param{name = "eccentricity_um", default = mfpt and 4 or 0, unit = "um", min = 0, max = 50,
+                        doc = "eccentricity of the test bearing's inner raceway on the shaft (physics.md 15.1; "
+                              .. "runout reads twice it; 2-8 um for normal-class bearings; mfpt: 4)"}
 local sr        = machine.shaft_rate_params()
 local sp_depth  = param{name = "speed_fluctuation", default = 0, min = 0, max = 0.5,
                         doc = "depth of a sinusoidal fluctuation of the motor's speed (fraction)"}
@@ -71,8 +93,9 @@ local sens_f    = param{name = "sensor_resonance_hz", default = cwru and 28000 o
 local sens_zeta = param{name = "sensor_damping", default = 0.03, min = 0, doc = "the accelerometer's damping ratio"}
 local aa_hz     = param{name = "antialias_hz", default = cwru and 4800 or 0, unit = "Hz", min = 0,
                         doc = "the acquisition's anti-alias filter on the accelerometer (4th-order Butterworth; 0: none)"}
-param{name = "noise_rms", default = cwru and 0.3 or 0, unit = "m/s^2", min = 0,
-      doc = "absolute noise floor of the sensor channel, added by hertz run and hertz sweep"}
+param{name = "noise_rms", default = cwru and 0.3 or mfpt and 3.0 or 0, unit = "m/s^2", min = 0,
+      doc = "absolute noise floor of the sensor channel, added by hertz run and hertz sweep (mfpt: 3.0, the "
+            .. "rig's broadband background, docs/realism.md)"}
 
 -- the preset that runs: a preset name selects its own type; a type asked for explicitly selects
 -- the preset of that type with the same envelope, and no such preset is an error
@@ -90,8 +113,15 @@ if chosen ~= bearing then
                       bearing, chosen, kind))
 end
 
+local hmass     = param{name = "housing_mass_kg", default = mfpt and 4.0 or 0.5, unit = "kg", min = 0.01,
+                        doc = "mass of each bearing housing, what the bearing's impacts accelerate "
+                              .. "(physics.md 15.3; mfpt: 4, a cast pillow block of its size, 2-8 kg)"}
+local Kh        = param{name = "mount_k", default = mfpt and 2e8 or 5e6, unit = "N/m", min = 1,
+                        doc = "stiffness of each housing's mount to ground, per direction (physics.md 15.3; "
+                              .. "a bolted pillow block 1e8-1e9; mfpt: 2e8)"}
+local Ch        = param{name = "mount_c", default = mfpt and 3000 or 200, unit = "N*s/m", min = 0,
+                        doc = "damping of each housing's mount, per direction (mfpt: 3000, 5 % of critical)"}
 local Ks, Cs = 5e7, 300     -- shaft to journal (inner race), N/m, N*s/m
-local Kh, Ch = 5e6, 200     -- housing to ground
 
 local shaft = body{name = "shaft", dofs = {"x", "y", "theta"}, mass = 2.0, inertia = 2e-3}
 motor{name = "motor", dof = shaft.theta, torque = 0, slope = 2.0, speed = rpm(speed),
@@ -110,16 +140,25 @@ end
 
 local function station(tag, with_defects)
   local journal = body{name = "journal_" .. tag, dofs = {"x", "y"}, mass = 0.1}
-  local housing = body{name = "housing_" .. tag, dofs = {"x", "y"}, mass = 0.5}
+  local housing = body{name = "housing_" .. tag, dofs = {"x", "y"}, mass = hmass}
   spring{name = "shaft_" .. tag .. "_x", a = shaft.x, b = journal.x, k = Ks, c = Cs}
   spring{name = "shaft_" .. tag .. "_y", a = shaft.y, b = journal.y, k = Ks, c = Cs}
   spring{name = "mount_" .. tag .. "_x", a = housing.x, k = Kh, c = Ch}
   spring{name = "mount_" .. tag .. "_y", a = housing.y, k = Kh, c = Ch}
   local construct = kind == "roller" and roller_bearing or ball_bearing
-  construct(bearings.with(chosen, {
-    name = "bearing_" .. tag, inner = journal, outer = housing, shaft = shaft.theta,
-    clearance = um(clearance), zeta = zeta, defects = with_defects and defects or {},
-    slip = slip, seed = seed}))
+  local p = {name = "bearing_" .. tag, inner = journal, outer = housing, shaft = shaft.theta,
+             clearance = um(clearance), zeta = zeta, defects = with_defects and defects or {},
+             slip = slip, seed = seed}
+  if curv > 0 then p.race_curvature = true end
+  if wavy > 0 then
+    if kind ~= "ball" then error("waviness_um: the roller bearing has no waviness option; use a ball bearing") end
+    p.waviness_outer, p.waviness_inner, p.waviness_ball = um(wavy), um(wavy), um(wavy)
+  end
+  if with_defects and ecc > 0 then
+    if kind ~= "ball" then error("eccentricity_um: the roller bearing has no eccentricity option; use a ball bearing") end
+    p.eccentricity = um(ecc)
+  end
+  construct(bearings.with(chosen, p))
   return journal, housing
 end
 
@@ -132,7 +171,7 @@ if mode1 > 0 then top = machine.casing_mode{name = "casing1", dof = top, frequen
 if mode2 > 0 then top = machine.casing_mode{name = "casing2", dof = top, frequency = mode2, damping = mode_zeta} end
 
 -- start near the static position so that settling is short
-simulation{t_end = 1.0, settle = 0.1, fs = cwru and 12000 or 20000}
+simulation{t_end = 1.0, settle = 0.1, fs = cwru and 12000 or mfpt and 48828 or 20000}
 
 if sens_f > 0 then   -- m/s^2, along the load
   channel{name = "sensor", element = machine.sensor{name = "accelerometer", dof = top, resonance = sens_f,

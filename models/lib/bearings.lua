@@ -20,6 +20,10 @@ local presets = {
   -- the bearing of the most used public bearing-fault test rigs
   ["6205"] = {bore = 25e-3, outer_diameter = 52e-3, width = 15e-3,
               n_balls = 9, ball_diameter = 7.94e-3, pitch_diameter = 39.04e-3},
+  -- the test bearing of the MFPT bearing-fault rig (its published geometry: 8 balls of 0.235 in
+  -- on a 1.245 in pitch circle, contact angle 0; the envelope is not published)
+  MFPT = {n_balls = 8, ball_diameter = 0.235 * 25.4e-3, pitch_diameter = 1.245 * 25.4e-3,
+          contact_angle = 0},
 }
 
 -- the geometry keys ball_bearing{} accepts
@@ -103,6 +107,7 @@ local sources = {
   ["6304"] = "Zeng et al. 2025, Tables 2-3: the reference paper's ball sets, not the catalogue's",
   ["6207-cat"] = "the catalogue's ball set (its ISO 281 rating is the catalogue's)",
   ["6304-cat"] = "the catalogue's ball set (its ISO 281 rating is the catalogue's)",
+  MFPT = "the MFPT bearing-fault rig's published test bearing (8 balls of 0.235 in on 1.245 in)",
 }
 for name in pairs(rollers) do
   sources[name] = "estimate: the catalogue envelope and rating, the roller set fitted to the "
