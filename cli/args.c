@@ -50,8 +50,26 @@ static void bound_text(char* b, size_t nb, double lo, double hi, int open_lo) {
     snprintf(b, nb, "a number from %.10g to %.10g", lo, hi);
 }
 
+/* The argument as the message shows it: one line, at most 120 bytes of it, every byte outside
+ * printable ASCII written as \xNN (an argument may hold anything). */
+static void put_shown(FILE* f, const char* s) {
+  int n = 0;
+  for (const unsigned char* c = (const unsigned char*)s; *c; c++, n++) {
+    if (n == 120) {
+      fputs("...", f);
+      break;
+    }
+    if (*c < 0x20 || *c >= 0x7f)
+      fprintf(f, "\\x%02X", *c);
+    else
+      fputc(*c, f);
+  }
+}
+
 int hz_arg_bad(const char* cmd, const char* flag, const char* what, const char* got) {
-  fprintf(stderr, "hertz %s: %s expects %s, got '%s'\n", cmd, flag, what, got ? got : "");
+  fprintf(stderr, "hertz %s: %s expects %s, got '", cmd, flag, what);
+  put_shown(stderr, got ? got : "");
+  fputs("'\n", stderr);
   return 1;
 }
 
@@ -96,7 +114,7 @@ int hz_arg_count(const char* cmd, const char* flag, const char* s, long lo, long
 }
 
 int hz_arg_int(const char* cmd, const char* flag, const char* s, int lo, int hi, int* out) {
-  long v;
+  long v = 0;
   if (hz_arg_count(cmd, flag, s, lo, hi, &v)) return 1;
   *out = (int)v;
   return 0;

@@ -288,6 +288,9 @@ int hz_cmd_campbell(int argc, char** argv) {
     cm.nset = base_nset + 1;
     hz_error err = {0};
     rc = hz_cli_load(&cm, "campbell", &err);
+    /* a value the model refuses (a fraction of a count, a value past a parameter's range) makes
+     * the range wrong, not the point: the diagram stops with the model's message */
+    if (rc == HZ_ERR_INPUT) break;
     if (rc) {
       if (err.code) fprintf(stderr, "hertz: warning: campbell: at %s = %s: %s\n", param, value, err.msg);
       failed[i] = 1, nfailed++, lastrc = rc, rc = 0;

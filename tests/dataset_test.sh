@@ -157,16 +157,23 @@ if [ $rc -eq 1 ] && [ "$(cat "$work/err")" = "hertz: error: $SRC/models/examples
   ok "tvms on a model without a mesh: 'has no gear_mesh', exit 1"
 else bad "tvms without a mesh: rc $rc, $(cat "$work/err")"; fi
 
-# 7. a parameter with a 1100-character name: its identity component reads back (YAML's simple keys
-#    end at 1024 characters), so the same sweep resumes
-L=$(printf 'q%.0s' $(seq 1 1100))
+# 7. a parameter with a name of the longest length a model may give (128 bytes): its identity
+#    component reads back, so the same sweep resumes; one byte more is refused at build
+L=$(printf 'q%.0s' $(seq 1 128))
 printf 'model "longname"\nparam{name = "%s", default = 1}\nlocal m = body{name = "m", dofs = {"x"}, mass = 1}\nspring{name = "s", a = m.x, k = 1e4, c = 2}\ninitial{dof = m.x, disp = 1e-3}\nchannel{name = "x", dof = m.x}\n' "$L" >"$work/long.lua"
 printf 'model: long.lua\nsim: {duration: 0.01, fs: 1000}\naxes:\n  ? %s\n  : [1, 2]\n' "$L" >"$work/long.yaml"
 "$HERTZ" sweep "$work/long.yaml" --out "$work/lds" >/dev/null 2>&1
 "$HERTZ" sweep "$work/long.yaml" --out "$work/lds" >"$work/out" 2>"$work/err"
 rc=$?
 if [ $rc -eq 0 ] && grep -q "resuming, 2 cases already done" "$work/err" && grep -q " 2 skipped" "$work/out"; then
-  ok "a 1100-character parameter name: the sweep resumes into its folder"
+  ok "a 128-character parameter name: the sweep resumes into its folder"
 else bad "long parameter name: rc $rc, $(cat "$work/err")"; fi
+sed "s/$L/${L}q/" "$work/long.lua" >"$work/longer.lua"
+sed "s/$L/${L}q/; s/long.lua/longer.lua/" "$work/long.yaml" >"$work/longer.yaml"
+"$HERTZ" sweep "$work/longer.yaml" --out "$work/lds2" >/dev/null 2>"$work/err"
+rc=$?
+if [ $rc -eq 1 ] && grep -q "129 bytes, the limit is 128" "$work/err" && [ ! -e "$work/lds2/manifest.csv" ]; then
+  ok "a 129-character parameter name: refused at build, nothing written"
+else bad "longer parameter name: rc $rc, $(cat "$work/err")"; fi
 
 finish

@@ -270,8 +270,10 @@ typedef struct solve_ctx {
   int failed;    /* 1: a force not finite; 2: the work budget spent */
 } solve_ctx;
 
-/* One averaging pass charged to the budget: 1 when it would exceed it (c->failed = 2). */
+/* One averaging pass charged to the budget: 1 when it would exceed it (c->failed = 2), or when
+ * the caller cancelled the analysis (c->failed = 3; hz_linear_set_cancel). */
 static int charge(solve_ctx* c) {
+  if (hzl_cancelled()) return c->failed = 3, 1;
   c->work += (double)c->pts.n * c->m->nelem;
   if (c->work <= c->max_work) return 0;
   c->failed = 2;
@@ -396,7 +398,7 @@ static double load_scale(const hz_model* m, hz_data* d, solve_ctx* c) {
 
 static int kin_f(N_Vector uu, N_Vector fv, void* user) {
   solve_ctx* c = user;
-  if (c->failed == 2 || charge(c)) return -1; /* the budget: unrecoverable */
+  if (c->failed >= 2 || charge(c)) return -1; /* the budget: unrecoverable */
   set_unknowns(c, N_VGetArrayPointer(uu));
   if (mean_forces(c->m, c->d, &c->pts, c->y, c->yk, c->fmean)) return c->failed = 1, 1;
   double* f = N_VGetArrayPointer(fv);
@@ -408,7 +410,7 @@ static int kin_jac(N_Vector uu, N_Vector fu, SUNMatrix J, void* user, N_Vector t
   (void)fu, (void)t1, (void)t2;
   solve_ctx* c = user;
   int nd = c->m->ndof;
-  if (c->failed == 2 || charge(c)) return -1;
+  if (c->failed >= 2 || charge(c)) return -1;
   set_unknowns(c, N_VGetArrayPointer(uu));
   mean_stiffness(c->m, c->d, &c->pts, c->car_of, c->y, c->yk, c->Kq);
   for (int jc = 0; jc < c->n; jc++) {
@@ -421,7 +423,7 @@ static int kin_jac(N_Vector uu, N_Vector fu, SUNMatrix J, void* user, N_Vector t
 
 /* Residual of the unknowns u: F (n), its largest entry; -1 when a force is not finite. */
 static int residual(solve_ctx* c, const double* u, double* F, double* fmax_out) {
-  if (c->failed == 2 || charge(c)) return -1;
+  if (c->failed >= 2 || charge(c)) return -1;
   set_unknowns(c, u);
   if (mean_forces(c->m, c->d, &c->pts, c->y, c->yk, c->fmean)) return -1;
   double fm = 0;
@@ -764,7 +766,7 @@ int hz_static_solve(const hz_model* m, hz_data* d, const hz_static_options* o, d
     KINGetNumNonlinSolvIters(kmem, &cni);
     r.coarse_iterations = (int)cni;
     c.pts = fine;
-    if (c.failed == 2) goto budget;
+    if (c.failed >= 2) goto budget;
     if (cflag < 0 || c.failed) {
       N_VScale(1.0, u0, u);
       c.failed = 0;
@@ -777,7 +779,7 @@ int hz_static_solve(const hz_model* m, hz_data* d, const hz_static_options* o, d
   KINGetNumNonlinSolvIters(kmem, &nni);
   r.iterations = (int)nni;
   set_unknowns(&c, ua);
-  if (c.failed == 2) goto budget;
+  if (c.failed >= 2) goto budget;
   if (c.failed) {
     rc = hzu_error(err, HZ_ERR_SOLVER, "static: a force became non-finite during the iteration");
     goto done;
@@ -806,7 +808,7 @@ int hz_static_solve(const hz_model* m, hz_data* d, const hz_static_options* o, d
     }
     if (cflag >= 0)
       cflag = continuation(&c, ua, usa, tol, o->max_iter, &r.continuation_iterations);
-    if (c.failed == 2) goto budget;
+    if (c.failed >= 2) goto budget;
     if (cflag < 0) {
       rc = hzu_error(err, HZ_ERR_MEMORY, "out of memory");
       goto done;
@@ -879,6 +881,10 @@ check:
   }
   goto done;
 budget:
+  if (c.failed == 3) {
+    rc = hzu_error(err, HZ_ERR_CANCELLED, "static: cancelled");
+    goto done;
+  }
   rc = hzu_error(err, HZ_ERR_SOLVER,
                  "static: no equilibrium within the work budget of %.3g element evaluations (%d "
                  "samples of %d elements; raise it with %s, millions, or use fewer --samples)",

@@ -46,8 +46,11 @@ static int sampler_take(sampler* s, double t, const double* y) {
   if (hz_channels(m, s->d, t, y, s->chan)) return -1;
   for (int k = 0; k < m->nchan; k++)
     if (!isfinite(s->chan[k]) && m->chan_kind[k] == HZ_CHAN_ELEMENT) {
-      int e = 0;
-      while (e + 1 < m->nelem && m->elem_outadr[e + 1] <= m->chan_index[k]) e++;
+      /* the element whose output block holds the channel (bodies compile first, so the blocks
+       * are not in element order) */
+      int e = 0, o = m->chan_index[k];
+      while (e + 1 < m->nelem && !(m->elem_outadr[e] <= o && o < m->elem_outadr[e] + m->elem_outnum[e]))
+        e++;
       char msg[256];
       snprintf(msg, sizeof msg, "element '%s' (%s, %s): output '%s' is %g at t = %.9g s",
                m->elem_name[e], m->elem_type[e]->name, m->elem_src[e],
