@@ -38,7 +38,7 @@ def u(r, lo, hi):
 def rig(r):
     btype = r.choice(["ball", "roller"])
     s = {
-        "bearing": r.choice(["6205", "6207", "6304"]) if btype == "ball"
+        "bearing": r.choice(["6205", "6207", "6304", "6207-cat", "6304-cat", "MFPT"]) if btype == "ball"
         else r.choice(["NU205", "NU206", "NU207", "NU304"]),
         "bearing_type": btype,
         "speed_rpm": u(r, 300, 3600),
@@ -47,7 +47,7 @@ def rig(r):
         "defect_width_mm": u(r, 0.1, 1.0),
         "defect_depth_mm": u(r, 0.1, 1.0),
         "defect_angle_deg": u(r, -120, -60),
-        "defect_profile": r.choice(["rect", "halfsine"]),
+        "defect_profile": r.choice(["rect", "halfsine", "step", "edge"]),
         "clearance_um": u(r, 0, 30),
         "slip": u(r, 0, 0.03),
         "seed": r.randrange(1, 2**31 - 1),
@@ -59,11 +59,18 @@ def rig(r):
         "sensor_resonance_hz": r.choice([0, u(r, 20000, 30000)]),
         "antialias_hz": r.choice([0, 4800]),
     }
+    if btype == "ball":  # the measured-bearing options (ball bearings only)
+        s.update({"eccentricity_um": r.choice([0, u(r, 0, 8)]), "waviness_um": r.choice([0, u(r, 0.05, 1)]),
+                  "race_curvature": r.choice([0, 1]), "housing_mass_kg": u(r, 0.5, 8),
+                  "mount_k": 10 ** u(r, 6.5, 9)})
     if r.random() < 0.25:  # the public rig's preset: its own speed from the motor load
         s = {"preset": "cwru_de", "motor_load_hp": u(r, 0, 3), "defect": s["defect"],
              "defect_width_mm": r.choice([0.1778, 0.3556, 0.5334]), "slip": s["slip"],
              "seed": s["seed"], "unbalance_g_mm": s["unbalance_g_mm"],
              "misalignment_um": s["misalignment_um"]}
+    elif r.random() < 0.2:  # the MFPT rig's preset: its load in lbf, its own bearing options
+        s = {"preset": "mfpt", "radial_load_lbf": u(r, 0, 300), "defect": s["defect"],
+             "defect_width_mm": u(r, 0.3, 0.8), "seed": s["seed"]}
     return s
 
 
