@@ -49,10 +49,18 @@ find_path(LAPACKE_INCLUDE_DIR lapacke.h REQUIRED)
 # solvers, vector kernels), io (CSV/NPY, sidecar, HDF5), dataset (sweeps), analysis (spectra)
 file(GLOB_RECURSE HERTZ_ENGINE_SOURCES CONFIGURE_DEPENDS engine/*.c)
 file(GLOB HERTZ_ELEMENT_SOURCES CONFIGURE_DEPENDS elements/*.c)
+# (the engine does not see elements/: it knows the elements through their vtables only)
 set(HERTZ_ENGINE_PRIVATE_INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/engine/core
-    ${CMAKE_CURRENT_SOURCE_DIR}/engine/solve ${CMAKE_CURRENT_SOURCE_DIR}/engine/io
-    ${CMAKE_CURRENT_SOURCE_DIR}/elements)
-add_library(hertz_core STATIC ${HERTZ_ENGINE_SOURCES} ${HERTZ_ELEMENT_SOURCES})
+    ${CMAKE_CURRENT_SOURCE_DIR}/engine/solve ${CMAKE_CURRENT_SOURCE_DIR}/engine/io)
+# The built-in elements are clients of the element API like any plugin: their own object
+# library, whose only include paths are include/ and elements/ (an engine header there fails to
+# compile), folded into the one static library.
+add_library(hertz_elements OBJECT ${HERTZ_ELEMENT_SOURCES})
+set_target_properties(hertz_elements PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(hertz_elements PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
+                           ${CMAKE_CURRENT_SOURCE_DIR}/elements)
+target_compile_definitions(hertz_elements PRIVATE _DEFAULT_SOURCE)
+add_library(hertz_core STATIC ${HERTZ_ENGINE_SOURCES} $<TARGET_OBJECTS:hertz_elements>)
 # the small-vector kernels run ~40 times a step: -O3 in every build type, so that the compiler
 # vectorizes them (with aliasing checks, which -O2's cheap cost model refuses)
 set_source_files_properties(engine/solve/nvector_small.c PROPERTIES COMPILE_OPTIONS "-O3")

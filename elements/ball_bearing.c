@@ -44,21 +44,21 @@
 #include "slip_process.h"
 #include "waviness.h"
 
-/* a defect record: the fields both bearings have (HZU_PIT_*), then this one's */
+/* a defect record: the fields both bearings have (HZB_PIT_*), then this one's */
 enum {
-  D_BALL = HZU_PIT_WHICH,
+  D_BALL = HZB_PIT_WHICH,
   D_NFIELD
 };
 
 static const hze_param defect_fields[D_NFIELD] = {
-    [HZU_PIT_RACE] = {"race", HZE_ENUM, "", 0, 0, 0, HZE_REQUIRED, "outer|inner|ball", "where the pit is", NULL, 0},
-    [HZU_PIT_WIDTH] = {"width", HZE_REAL, "m", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL,
+    [HZB_PIT_RACE] = {"race", HZE_ENUM, "", 0, 0, 0, HZE_REQUIRED, "outer|inner|ball", "where the pit is", NULL, 0},
+    [HZB_PIT_WIDTH] = {"width", HZE_REAL, "m", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL,
                  "circumferential width Wd", NULL, 0},
-    [HZU_PIT_DEPTH] = {"depth", HZE_REAL, "m", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL,
+    [HZB_PIT_DEPTH] = {"depth", HZE_REAL, "m", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL,
                  "depth H", NULL, 0},
-    [HZU_PIT_ANGLE] = {"angle", HZE_REAL, "rad", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
+    [HZB_PIT_ANGLE] = {"angle", HZE_REAL, "rad", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
                  "centre: outer race, fixed; inner race, at t = 0 (turns with the shaft); ball, spin phase", NULL, 0},
-    [HZU_PIT_PROFILE] = {"profile", HZE_ENUM, "", 0, 0, 0, 0, "rect|halfsine|step|edge",
+    [HZB_PIT_PROFILE] = {"profile", HZE_ENUM, "", 0, 0, 0, 0, "rect|halfsine|step|edge",
                    "drop across the pit: the reference paper's step with C1 edges 0.1 % of the pit "
                    "wide, half-sine, the exact step, or edge (a gradual entry, re-stressed at the "
                    "exit edge)", NULL, 0},
@@ -143,7 +143,7 @@ static const hze_param params[NPARAM] = {
 };
 
 typedef struct bearing {
-  hzu_races r;
+  hzb_races r;
   int nb, clip;
   double db, dm, gamma, half_clear;
   double cage;   /* omega_cage / omega_shaft */
@@ -151,16 +151,16 @@ typedef struct bearing {
   double k, c, phase;
   double ki, ko; /* inner and outer contact stiffness (metadata) */
   int ndef;
-  hzu_pit def[HZU_MAX_PITS];
+  hzb_pit def[HZB_MAX_PITS];
   double* ci; /* (nb) cos and sin of 2 pi i / Nb: each ball is the cage angle plus a fixed */
   double* si; /* rotation, so one sincos per evaluation places all the balls */
   double slip, jitter;
-  hzu_slip walk; /* the cage's phase wander, rad of shaft angle (off: walk.n == 0) */
-  hzu_slip* jit; /* (nb) each ball's wander in its pocket, rad, or NULL */
+  hzb_slip walk; /* the cage's phase wander, rad of shaft angle (off: walk.n == 0) */
+  hzb_slip* jit; /* (nb) each ball's wander in its pocket, rad, or NULL */
   double ecc, ecc_phase; /* the inner raceway's eccentricity on the shaft (physics.md 15.1) */
   int wavy;              /* any waviness (physics.md 15.4) */
-  hzu_slip wo, wi;       /* raceway waviness, functions of the angle on the race */
-  hzu_slip* wb;          /* (nb) each ball's, of its spin phase, or NULL */
+  hzb_slip wo, wi;       /* raceway waviness, functions of the angle on the race */
+  hzb_slip* wb;          /* (nb) each ball's, of its spin phase, or NULL */
   double wavy_rms[3];
 } bearing;
 
@@ -232,18 +232,18 @@ static int check(hze_build* b) {
   double db = hze_real(b, P_DB), dm = hze_real(b, P_DM);
   if (!(db < dm))
     return hze_fail(b, P_DB, "%g m is not smaller than the pitch diameter %g m", db, dm);
-  hzu_bearing_geometry g = {hze_int(b, P_NB), db, dm, "ball"};
-  if (hzu_bearing_fits(b, P_NB, &g)) return 1;
+  hzb_bearing_geometry g = {hze_int(b, P_NB), db, dm, "ball"};
+  if (hzb_bearing_fits(b, P_NB, &g)) return 1;
   if (hze_enum(b, P_METHOD) == 2 && !hze_is_set(b, P_K))
     return hze_fail(b, P_K, "is required when stiffness = \"given\"");
-  return hzu_pits_check(b, P_DEFECTS, D_NFIELD, &g);
+  return hzb_pits_check(b, P_DEFECTS, D_NFIELD, &g);
 }
 
 static int declare(hze_build* b, void** impl) {
   bearing* s = calloc(1, sizeof *s);
   if (!s) return hze_fail(b, -1, "out of memory");
   *impl = s;
-  if (hzu_races_bind(b, &s->r, P_INNER, P_OUTER, P_SHAFT, P_OUTER_SHAFT, P_SPEED)) return 1;
+  if (hzb_races_bind(b, &s->r, P_INNER, P_OUTER, P_SHAFT, P_OUTER_SHAFT, P_SPEED)) return 1;
   s->nb = hze_int(b, P_NB);
   s->db = hze_real(b, P_DB);
   s->dm = hze_real(b, P_DM);
@@ -270,8 +270,8 @@ static int declare(hze_build* b, void** impl) {
     double klin = 1.5 * s->k * sqrt(hze_real(b, P_DELTA0));
     s->c = 2.0 * hze_real(b, P_ZETA) * sqrt(mb * klin);
   }
-  hzu_bearing_geometry g = {s->nb, s->db, s->dm, "ball"};
-  s->ndef = hzu_pits_build(b, P_DEFECTS, D_NFIELD, &g, hze_bool(b, P_CURVATURE), -1, 0.0, s->def);
+  hzb_bearing_geometry g = {s->nb, s->db, s->dm, "ball"};
+  s->ndef = hzb_pits_build(b, P_DEFECTS, D_NFIELD, &g, hze_bool(b, P_CURVATURE), -1, 0.0, s->def);
   s->ci = hze_alloc(b, (size_t)s->nb, sizeof *s->ci);
   s->si = hze_alloc(b, (size_t)s->nb, sizeof *s->si);
   if (!s->ci || !s->si) return 1;
@@ -283,15 +283,15 @@ static int declare(hze_build* b, void** impl) {
   s->slip = hze_real(b, P_SLIP);
   s->jitter = hze_is_set(b, P_JITTER) ? hze_real(b, P_JITTER) : s->slip * 2.0 * M_PI / s->nb;
   uint64_t seed = (uint64_t)hze_int(b, P_SEED);
-  if (s->slip > 0 && hzu_slip_walk(&s->walk, s->slip, hze_real(b, P_SLIP_REVS),
-                                   hzu_slip_seed(seed, hze_name(b), 0)))
+  if (s->slip > 0 && hzb_slip_walk(&s->walk, s->slip, hze_real(b, P_SLIP_REVS),
+                                   hzb_slip_seed(seed, hze_name(b), 0)))
     return hze_fail(b, -1, "out of memory");
   if (hze_account(b, 2 * (size_t)s->walk.n, sizeof(double))) return 1;
   if (s->jitter > 0) {
     s->jit = hze_alloc(b, (size_t)s->nb, sizeof *s->jit);
     if (!s->jit) return 1;
     for (int i = 0; i < s->nb; i++) { /* one wander a shaft revolution or so */
-      if (hzu_slip_jitter(&s->jit[i], s->jitter, 1.0, hzu_slip_seed(seed, hze_name(b), 1 + (uint64_t)i)))
+      if (hzb_slip_jitter(&s->jit[i], s->jitter, 1.0, hzb_slip_seed(seed, hze_name(b), 1 + (uint64_t)i)))
         return hze_fail(b, -1, "out of memory");
       if (hze_account(b, 2 * (size_t)s->jit[i].n, sizeof(double))) return 1;
     }
@@ -301,15 +301,15 @@ static int declare(hze_build* b, void** impl) {
   s->wavy_rms[0] = hze_real(b, P_WAVY_O);
   s->wavy_rms[1] = hze_real(b, P_WAVY_I);
   s->wavy_rms[2] = hze_real(b, P_WAVY_B);
-  if (hzu_waviness(&s->wo, s->wavy_rms[0], lmax, hzu_slip_seed(seed, hze_name(b), 1000)) ||
-      hzu_waviness(&s->wi, s->wavy_rms[1], lmax, hzu_slip_seed(seed, hze_name(b), 1001)))
+  if (hzb_waviness(&s->wo, s->wavy_rms[0], lmax, hzb_slip_seed(seed, hze_name(b), 1000)) ||
+      hzb_waviness(&s->wi, s->wavy_rms[1], lmax, hzb_slip_seed(seed, hze_name(b), 1001)))
     return hze_fail(b, -1, "out of memory");
   if (hze_account(b, 2 * (size_t)(s->wo.n + s->wi.n), sizeof(double))) return 1;
   if (s->wavy_rms[2] > 0) {
     s->wb = hze_alloc(b, (size_t)s->nb, sizeof *s->wb);
     if (!s->wb) return 1;
     for (int i = 0; i < s->nb; i++) {
-      if (hzu_waviness(&s->wb[i], s->wavy_rms[2], lmax, hzu_slip_seed(seed, hze_name(b), 1002 + (uint64_t)i)))
+      if (hzb_waviness(&s->wb[i], s->wavy_rms[2], lmax, hzb_slip_seed(seed, hze_name(b), 1002 + (uint64_t)i)))
         return hze_fail(b, -1, "out of memory");
       if (hze_account(b, 2 * (size_t)s->wb[i].n, sizeof(double))) return 1;
     }
@@ -328,14 +328,14 @@ static void destroy(void* impl) {
   if (!s) return;
   free(s->ci);
   free(s->si);
-  hzu_slip_free(&s->walk);
+  hzb_slip_free(&s->walk);
   if (s->jit)
-    for (int i = 0; i < s->nb; i++) hzu_slip_free(&s->jit[i]);
+    for (int i = 0; i < s->nb; i++) hzb_slip_free(&s->jit[i]);
   free(s->jit);
-  hzu_slip_free(&s->wo);
-  hzu_slip_free(&s->wi);
+  hzb_slip_free(&s->wo);
+  hzb_slip_free(&s->wi);
   if (s->wb)
-    for (int i = 0; i < s->nb; i++) hzu_slip_free(&s->wb[i]);
+    for (int i = 0; i < s->nb; i++) hzb_slip_free(&s->wb[i]);
   free(s->wb);
   free(s);
 }
@@ -360,10 +360,10 @@ static double defect_drop(const bearing* s, int i, double phi, double dphi, cons
   *dth = 0.0;
   for (int k = 0; k < s->ndef; k++) {
     double off[2], rate, h, dh;
-    int noff = hzu_pit_offsets(&s->def[k], i, phi, dphi, cs->th, cs->tho, cs->spin_th,
+    int noff = hzb_pit_offsets(&s->def[k], i, phi, dphi, cs->th, cs->tho, cs->spin_th,
                                cs->spin_rate, off, &rate);
     for (int j = 0; j < noff; j++)
-      if (hzu_pit_depth(&s->def[k], off[j], rate, &h, &dh)) {
+      if (hzb_pit_depth(&s->def[k], off[j], rate, &h, &dh)) {
         sum += h;
         *dth += dh;
       }
@@ -381,12 +381,12 @@ typedef struct ball {
  * outer race */
 static void cage_at(const bearing* s, const hze_eval* ev, cage_state* k) {
   int turns = s->r.tho >= 0;
-  k->th = hzu_races_shaft(&s->r, ev);
-  k->tho = hzu_races_outer(&s->r, ev);
+  k->th = hzb_races_shaft(&s->r, ev);
+  k->tho = hzb_races_outer(&s->r, ev);
   k->rel = turns ? k->th - k->tho : k->th;
   double turn = turns ? k->tho : 0.0; /* the outer race carries the cage with it */
   if (s->walk.n) { /* the cage lags and leads the kinematic angle by psi(theta) (physics.md 12.1) */
-    double dpsi, psi = hzu_slip_eval(&s->walk, k->rel, &dpsi);
+    double dpsi, psi = hzb_slip_eval(&s->walk, k->rel, &dpsi);
     k->base = turns ? s->cage * (k->rel + psi) + turn + s->phase : s->cage * (k->rel + psi) + s->phase;
     k->dphi = s->cage * (1.0 + dpsi);
     k->spin_th = s->spin * (k->rel + psi);
@@ -411,7 +411,7 @@ static void cage_at(const bearing* s, const hze_eval* ev, cage_state* k) {
 __attribute__((noinline))
 #endif
 static double ball_wander(const bearing* s, const cage_state* k, int i, ball* b, double phi) {
-  double de, e = hzu_slip_eval(&s->jit[i], k->rel, &de), ce = cos(e), se = sin(e);
+  double de, e = hzb_slip_eval(&s->jit[i], k->rel, &de), ce = cos(e), se = sin(e);
   double c = b->c * ce - b->s * se;
   b->s = b->s * ce + b->c * se;
   b->c = c;
@@ -429,18 +429,18 @@ static double ball_waviness(const bearing* s, const cage_state* k, int i, double
   double d, w = 0.0;
   *dth = *dtho = 0.0;
   if (s->wo.n) { /* the outer race's point under the ball: phi - tho */
-    w += hzu_slip_eval(&s->wo, phi - k->tho, &d);
+    w += hzb_slip_eval(&s->wo, phi - k->tho, &d);
     *dth += d * dphi;
     *dtho -= d * dphi;
   }
   if (s->wi.n) { /* the inner race's: phi - th */
-    w += hzu_slip_eval(&s->wi, phi - k->th, &d);
+    w += hzb_slip_eval(&s->wi, phi - k->th, &d);
     *dth += d * (dphi - 1.0);
     *dtho += d * (1.0 - dphi);
   }
   if (s->wb) { /* the ball's points facing the outer race and, half a turn on, the inner */
     double d2;
-    w += hzu_slip_eval(&s->wb[i], k->spin_th, &d) + hzu_slip_eval(&s->wb[i], k->spin_th + M_PI, &d2);
+    w += hzb_slip_eval(&s->wb[i], k->spin_th, &d) + hzb_slip_eval(&s->wb[i], k->spin_th + M_PI, &d2);
     *dth += (d + d2) * k->spin_rate;
     *dtho -= (d + d2) * k->spin_rate;
   }
@@ -454,7 +454,7 @@ __attribute__((always_inline))
 #endif
 static inline void ball_state(const bearing* s, const hze_eval* ev, const cage_state* k, int i, ball* b) {
   double dx, dy, dvx, dvy;
-  hzu_races_relative(&s->r, ev, &dx, &dy, &dvx, &dvy);
+  hzb_races_relative(&s->r, ev, &dx, &dy, &dvx, &dvy);
   double dd = 0, drop = 0;
   double phi = k->base + 2.0 * M_PI * i / s->nb;
   b->dphi = k->dphi;
@@ -502,7 +502,7 @@ static void forces(const void* impl, const hze_eval* ev, double* f, double* g) {
     fx += b.q * b.c;
     fy += b.q * b.s;
   }
-  hzu_races_push(&s->r, f, fx, fy);
+  hzb_races_push(&s->r, f, fx, fy);
 }
 
 static void jacobian(const void* impl, const hze_eval* ev, hze_jac* jac) {
@@ -514,9 +514,9 @@ static void jacobian(const void* impl, const hze_eval* ev, hze_jac* jac) {
     ball_state(s, ev, &k, i, &b);
     if (!b.loaded) continue;
     double kq = 1.5 * s->k * sqrt(b.delta);
-    hzu_load l = {b.c, b.s, b.dphi, b.q, kq, kq * b.ddelta_dth, kq * b.ddelta_dtho,
+    hzb_load l = {b.c, b.s, b.dphi, b.q, kq, kq * b.ddelta_dth, kq * b.ddelta_dtho,
                   b.drate_dth, b.drate_dtho};
-    hzu_races_jacobian(&s->r, s->c, &l, jac);
+    hzb_races_jacobian(&s->r, s->c, &l, jac);
   }
 }
 
@@ -560,8 +560,8 @@ static double energy(const void* impl, const hze_eval* ev) {
 static void metadata(const void* impl, const hze_eval* ev, hze_meta* m) {
   const bearing* s = impl;
   double w = (s->r.th >= 0 ? ev->v[s->r.th] : s->r.speed) - (s->r.tho >= 0 ? ev->v[s->r.tho] : 0.0);
-  hzu_bearing_geometry g = {s->nb, s->db, s->dm, "ball"};
-  hzu_bearing_frequencies(m, &g, s->gamma, w);
+  hzb_bearing_geometry g = {s->nb, s->db, s->dm, "ball"};
+  hzb_bearing_frequencies(m, &g, s->gamma, w);
   hze_meta_real(m, "k_contact", s->k, "N/m^1.5");
   hze_meta_real(m, "c_contact", s->c, "N*s/m");
   if (s->slip > 0) hze_meta_real(m, "slip", s->slip, "");
@@ -570,7 +570,7 @@ static void metadata(const void* impl, const hze_eval* ev, hze_meta* m) {
   if (s->wo.n) hze_meta_real(m, "waviness_outer", s->wavy_rms[0], "m");
   if (s->wi.n) hze_meta_real(m, "waviness_inner", s->wavy_rms[1], "m");
   if (s->wb) hze_meta_real(m, "waviness_ball", s->wavy_rms[2], "m");
-  hzu_pits_describe(m, s->def, s->ndef, "ball");
+  hzb_pits_describe(m, s->def, s->ndef, "ball");
 }
 
 const hze_type hze_ball_bearing_type = {

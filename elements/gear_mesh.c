@@ -39,7 +39,6 @@
 
 #include "gear_mesh.h"
 #include "hertz_element.h"
-#include "internal.h" /* hz_data's work, for the after-run check */
 
 extern const hze_type hze_gear_mesh_type;
 
@@ -141,7 +140,7 @@ static const hze_param params[NPARAM] = {
 typedef struct spall_on {
   int member, tooth; /* 0 pinion / 1 gear, 0-based tooth */
   int flank;         /* 0 ccw faces, 1 cw faces */
-  hz_spall sp;
+  hzg_spall sp;
 } spall_on;
 
 typedef struct mesh {
@@ -161,7 +160,7 @@ typedef struct mesh {
   double phase2;       /* the cw flank reads the table at phase2 - (thp - thc) */
   int warn_slot;       /* ev->work index of the carried-load flag */
   int nloc;            /* local DOFs bound */
-  hz_tooth t[2];
+  hzg_tooth t[2];
   double eps;          /* contact ratio */
   double period;       /* 2 pi / Z1 */
   int nper, nperiod, n, npair;
@@ -180,7 +179,7 @@ typedef struct mesh {
 
 /* ---- tooth geometry and compliances (physics.md 2.1-2.4) -------------------------------- */
 
-static void tooth_geometry(hz_tooth* t, int z, double m, double a0, double ha, double cc,
+static void tooth_geometry(hzg_tooth* t, int z, double m, double a0, double ha, double cc,
                            double rint, int straight_root) {
   t->z = z;
   t->r = 0.5 * m * z;
@@ -203,7 +202,7 @@ static void tooth_geometry(hz_tooth* t, int z, double m, double a0, double ha, d
 
 /* section reduction by a spall: factors multiplying the healthy bending (1/I) and shear/axial
  * (1/A) integrands at a section of half thickness hx; 0 if outside the spall */
-static int spall_factors(const hz_spall* s, double W, double hx, double* fb, double* fa) {
+static int spall_factors(const hzg_spall* s, double W, double hx, double* fb, double* fa) {
   double A0 = 2 * hx * W, I0 = 2.0 / 3.0 * W * hx * hx * hx;
   double A = A0 - s->ws * s->h;
   if (A <= 0) return -1;
@@ -226,8 +225,8 @@ static const double GX[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810
 static const double GW[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461,
                              0.3478548451374538};
 
-static int profile_integrals(const hz_tooth* t, double a1, double lo, double hi, double E,
-                             double nu, double W, const hz_spall* sp, double out[3]) {
+static int profile_integrals(const hzg_tooth* t, double a1, double lo, double hi, double E,
+                             double nu, double W, const hzg_spall* sp, double out[3]) {
   const double a2 = t->alpha2, ca1 = cos(a1), sa1 = sin(a1);
   const int panels = 48;
   double h = (hi - lo) / panels;
@@ -250,8 +249,8 @@ static int profile_integrals(const hz_tooth* t, double a1, double lo, double hi,
   return 0;
 }
 
-int hz_tooth_compliance(const hz_tooth* t, double a1, double E, double nu, double W,
-                        const hz_spall* sp, int fillet, hz_compliance* out) {
+int hzg_tooth_compliance(const hzg_tooth* t, double a1, double E, double nu, double W,
+                        const hzg_spall* sp, int fillet, hzg_compliance* out) {
   memset(out, 0, sizeof *out);
   const double a2 = t->alpha2;
   double up = a2;
@@ -310,13 +309,13 @@ int hz_tooth_compliance(const hz_tooth* t, double a1, double E, double nu, doubl
  * 1/kb = int M^2 / (E I), 1/ks = int 1.2 (1 + nu) cos^2 a1 / (E W h), 1/ka = int sin^2 a1 / (2 E W h),
  * with I = 2/3 W h^3 (the energy method of 2.2 in radial form, as Chen & Shao for internal teeth).
  * Gauss-Legendre in r, split at a spall's edges.  No foundation (rim) term. */
-static double ring_psi(const hz_tooth* t, double r) {
+static double ring_psi(const hzg_tooth* t, double r) {
   double a0 = acos(t->rb / t->r), ar = acos(t->rb / r);
   return M_PI / (2.0 * t->z) - (tan(a0) - a0) + (tan(ar) - ar);
 }
 
-int hz_ring_tooth_compliance(const hz_tooth* t, double rc, double E, double nu, double W,
-                             const hz_spall* sp, hz_compliance* out) {
+int hzg_ring_tooth_compliance(const hzg_tooth* t, double rc, double E, double nu, double W,
+                             const hzg_spall* sp, hzg_compliance* out) {
   memset(out, 0, sizeof *out);
   const double rb = t->rb, psic = ring_psi(t, rc);
   const double a1 = acos(rb / rc) + psic, ca1 = cos(a1), sa1 = sin(a1);
@@ -356,7 +355,7 @@ int hz_ring_tooth_compliance(const hz_tooth* t, double rc, double E, double nu, 
   return 0;
 }
 
-static double total(const hz_compliance* c) { return c->bending + c->shear + c->axial + c->fillet; }
+static double total(const hzg_compliance* c) { return c->bending + c->shear + c->axial + c->fillet; }
 
 /* ---- the table -------------------------------------------------------------------------- */
 
@@ -368,9 +367,9 @@ typedef struct mesh_setup {
 } mesh_setup;
 
 /* stiffness of one pair at theta1 (pinion rotation since it entered contact) */
-static double pair_stiffness(const mesh* s, const mesh_setup* u, double th1, const hz_spall* sp_p,
-                             const hz_spall* sp_g, int* fail) {
-  const hz_tooth *p = &s->t[0], *g = &s->t[1];
+static double pair_stiffness(const mesh* s, const mesh_setup* u, double th1, const hzg_spall* sp_p,
+                             const hzg_spall* sp_g, int* fail) {
+  const hzg_tooth *p = &s->t[0], *g = &s->t[1];
   double a1p = th1 + u->tan_start - p->alpha2;
   double a1g = u->tan_a2 - g->alpha2 - ((double)p->z / g->z) * th1;
   if (s->internal) { /* the ring's roll distance runs a sin a0 ahead of the pinion's (9.4) */
@@ -385,9 +384,9 @@ static double pair_stiffness(const mesh* s, const mesh_setup* u, double th1, con
       if (sc >= sp_g->s0 && sc <= sp_g->s1) weff = fmin(weff, u->W - sp_g->ws);
     }
     if (weff <= 0) return 0.0;
-    hz_compliance cp, cg;
-    if (hz_tooth_compliance(p, a1p, u->E, u->nu, u->W, sp_p, u->fillet, &cp) ||
-        hz_ring_tooth_compliance(g, rc, u->E, u->nu, u->W, sp_g, &cg)) {
+    hzg_compliance cp, cg;
+    if (hzg_tooth_compliance(p, a1p, u->E, u->nu, u->W, sp_p, u->fillet, &cp) ||
+        hzg_ring_tooth_compliance(g, rc, u->E, u->nu, u->W, sp_g, &cg)) {
       *fail = 1;
       return 0.0;
     }
@@ -396,18 +395,18 @@ static double pair_stiffness(const mesh* s, const mesh_setup* u, double th1, con
   }
   double W = u->W, weff = W;
   /* the contact point on a spalled tooth: Hertz over the remaining width */
-  const hz_spall* sps[2] = {sp_p, sp_g};
+  const hzg_spall* sps[2] = {sp_p, sp_g};
   double a1s[2] = {a1p, a1g};
-  const hz_tooth* ts[2] = {p, g};
+  const hzg_tooth* ts[2] = {p, g};
   for (int i = 0; i < 2; i++) {
     if (!sps[i]) continue;
     double tau = a1s[i] + ts[i]->alpha2, sc = 0.5 * ts[i]->rb * tau * tau;
     if (sc >= sps[i]->s0 && sc <= sps[i]->s1) weff = fmin(weff, W - sps[i]->ws);
   }
   if (weff <= 0) return 0.0; /* a full-width spall: the pair carries nothing here */
-  hz_compliance cp, cg;
-  if (hz_tooth_compliance(p, a1p, u->E, u->nu, W, sp_p, u->fillet, &cp) ||
-      hz_tooth_compliance(g, a1g, u->E, u->nu, W, sp_g, u->fillet, &cg)) {
+  hzg_compliance cp, cg;
+  if (hzg_tooth_compliance(p, a1p, u->E, u->nu, W, sp_p, u->fillet, &cp) ||
+      hzg_tooth_compliance(g, a1g, u->E, u->nu, W, sp_g, u->fillet, &cg)) {
     *fail = 1;
     return 0.0;
   }
@@ -432,7 +431,7 @@ static void fill_flank(mesh* s, const mesh_setup* u, int flank, const double* he
       long n = period - j; /* the mesh period in which this pair entered */
       long np = flank ? -n : n, ng = flank ? 1 - n : n;
       int tp = (int)(((np % z1) + z1) % z1), tg = (int)(((ng % z2) + z2) % z2);
-      const hz_spall *sp_p = NULL, *sp_g = NULL;
+      const hzg_spall *sp_p = NULL, *sp_g = NULL;
       for (int q = 0; q < s->nspall; q++) {
         if (s->spall[q].flank != flank) continue;
         if (s->spall[q].member == 0 && s->spall[q].tooth == tp) sp_p = &s->spall[q].sp;
@@ -526,7 +525,7 @@ static int build_table(hze_build* b, mesh* s, const mesh_setup* u) {
 
 /* ---- declare ------------------------------------------------------------------------------ */
 
-static double contact_ratio(const hz_tooth* p, const hz_tooth* g, double a0, double m) {
+static double contact_ratio(const hzg_tooth* p, const hzg_tooth* g, double a0, double m) {
   double a = 0.5 * m * (p->z + g->z);
   return (sqrt(p->ra * p->ra - p->rb * p->rb) + sqrt(g->ra * g->ra - g->rb * g->rb) - a * sin(a0)) /
          (M_PI * m * cos(a0));
@@ -534,7 +533,7 @@ static double contact_ratio(const hz_tooth* p, const hz_tooth* g, double a0, dou
 
 /* Internal pair (physics.md 13.4): the ring's tip circle lies inside its pitch circle, r2 - ha m,
  * and the path of contact runs from where it cuts the line of action to the pinion's tip. */
-static double contact_ratio_internal(const hz_tooth* p, int z2, double a0, double m, double ha) {
+static double contact_ratio_internal(const hzg_tooth* p, int z2, double a0, double m, double ha) {
   double r2 = 0.5 * m * z2, rb2 = r2 * cos(a0), ra2 = r2 - ha * m, a = 0.5 * m * (z2 - p->z);
   return (sqrt(p->ra * p->ra - p->rb * p->rb) - sqrt(ra2 * ra2 - rb2 * rb2) + a * sin(a0)) /
          (M_PI * m * cos(a0));
@@ -663,7 +662,7 @@ static int declare(hze_build* b, void** impl) {
   if (!(s->eps >= 1.0))
     return hze_fail(b, P_HA, "contact ratio %.3f is below 1: the teeth cannot mesh continuously", s->eps);
   for (int i = 0; table && i < 2 - s->internal; i++) {
-    const hz_tooth* t = &s->t[i];
+    const hzg_tooth* t = &s->t[i];
     /* the fit's range, theta_f widened from 0.12 to 0.125 where it stays smooth (physics.md 2.4) */
     if (t->hf < 1.4 || t->hf > 7 || t->thetaf < 0.01 || t->thetaf > 0.125)
       hze_warn(b, i ? P_BORE2 : P_BORE1,
@@ -694,7 +693,7 @@ static int declare(hze_build* b, void** impl) {
   if (centre_line(b, s, a_kin)) return 1;
   mesh_setup u = {hze_real(b, P_E), hze_real(b, P_NU), hze_real(b, P_WIDTH), a0,
                   hze_enum(b, P_FILLET) == 0, 0, 0, 0};
-  const hz_tooth *p = &s->t[0], *g = &s->t[1];
+  const hzg_tooth *p = &s->t[0], *g = &s->t[1];
   double a = 0.5 * m * (p->z + g->z);
   u.tan_start = (a * sin(a0) - sqrt(g->ra * g->ra - g->rb * g->rb)) / p->rb;
   u.tan_a2 = sqrt(g->ra * g->ra - g->rb * g->rb) / g->rb;
@@ -716,7 +715,7 @@ static int declare(hze_build* b, void** impl) {
     o->member = (int)r[S_MEMBER];
     o->tooth = (int)r[S_TOOTH] - 1;
     o->flank = (int)r[S_FLANK];
-    const hz_tooth* t = &s->t[o->member];
+    const hzg_tooth* t = &s->t[o->member];
     if (o->tooth >= t->z)
       return hze_fail(b, P_SPALLS, "spall %d: tooth %d, but the %s has %d teeth", i + 1, o->tooth + 1,
                       o->member ? "gear" : "pinion", t->z);
@@ -1041,15 +1040,21 @@ static void metadata(const void* impl, const hze_eval* ev, hze_meta* m) {
   hze_meta_text(m, "spalls", s->nspall ? buf : "none");
 }
 
-void hz_gear_mesh_info(const void* impl, hz_gear_info* out) {
+/* The mesh hook: the members' and the carrier's rotations and the tooth counts, for the
+ * engine's planetary frequencies and operating point. */
+static int mesh_of(const void* impl, hze_mesh* out) {
   const mesh* s = impl;
+  out->pinion = s->tp;
+  out->gear = s->tg;
+  out->carrier = s->tc >= 0 ? s->tc : HZE_GROUND;
   out->z_pinion = s->t[0].z;
   out->z_gear = s->t[1].z;
   out->internal = s->internal;
-  out->carried = s->tc >= 0;
+  return 1;
 }
 
-int hz_gear_mesh_carried_load(const void* impl, const double* work) {
+/* 1 if the mesh touched at some evaluation of the run, 0 if it never carried load. */
+static int carried_load(const void* impl, const double* work) {
   const mesh* s = impl;
   return work ? work[s->warn_slot] != 0.0 : 1;
 }
@@ -1065,27 +1070,12 @@ static const char* no_load_reason(const mesh* s) {
 
 /* The after-run hook: a mesh that never touched during the run (the engine counts the warning). */
 static int after_run(const void* impl, const double* work, char* msg, int n) {
-  if (hz_gear_mesh_carried_load(impl, work)) return 0;
+  if (carried_load(impl, work)) return 0;
   snprintf(msg, (size_t)n, "%s", no_load_reason(impl));
   return 1;
 }
 
-/* The one place that turns "never carried load" into a warning: one message per such mesh. */
-int hz_gear_mesh_check_run(const hz_model* m, const hz_data* d, hz_gear_warn_fn warn, void* user) {
-  int count = 0;
-  for (int e = 0; e < m->nelem; e++) {
-    if (m->elem_type[e] != &hze_gear_mesh_type) continue;
-    if (hz_gear_mesh_carried_load(m->elem_impl[e], d->work + m->elem_workadr[e])) continue;
-    char msg[512];
-    snprintf(msg, sizeof msg, "%s: element '%s' (gear_mesh): %s", m->elem_src[e], m->elem_name[e],
-             no_load_reason(m->elem_impl[e]));
-    warn(user, msg);
-    count++;
-  }
-  return count;
-}
-
-void hz_gear_mesh_tvms(const void* impl, hz_tvms* out) {
+void hzg_gear_mesh_tvms(const void* impl, hzg_tvms* out) {
   const mesh* s = impl;
   out->n = s->n;
   out->npair = s->npair;
@@ -1108,8 +1098,8 @@ static const char* const tables[] = {"mesh_stiffness", NULL};
 
 static int table(const void* impl, const char* name, hze_table* t) {
   if (strcmp(name, "mesh_stiffness") != 0) return -1;
-  hz_tvms tv;
-  hz_gear_mesh_tvms(impl, &tv);
+  hzg_tvms tv;
+  hzg_gear_mesh_tvms(impl, &tv);
   if (hze_table_alloc(t, 4 + tv.npair, tv.n, 7)) return -1;
   int bad = hze_table_column(t, 0, "pinion_angle", "rad") | hze_table_column(t, 1, "mesh_phase", "") |
             hze_table_column(t, 2, "stiffness", "N/m") | hze_table_column(t, 3, "pairs", "");
@@ -1154,4 +1144,5 @@ const hze_type hze_gear_mesh_type = {
     .tables = tables,
     .table = table,
     .after_run = after_run,
+    .mesh = mesh_of,
 };

@@ -8,21 +8,21 @@
 
 #include "hertz_element.h"
 
-typedef struct hz_linear_coupling {
+typedef struct hzc_linear_coupling {
   int a, b;     /* local DOF index, or HZE_GROUND */
   double k, c;  /* stiffness, damping */
-} hz_linear_coupling;
+} hzc_linear_coupling;
 
 /* Parameter indices every user of this law must put first in its table. */
-enum { HZ_LC_A, HZ_LC_B, HZ_LC_K, HZ_LC_C, HZ_LC_NPARAM };
+enum { HZC_LC_A, HZC_LC_B, HZC_LC_K, HZC_LC_C, HZC_LC_NPARAM };
 
 /* Binds a and b, checks they are of `kind`, copies k and c; on success *impl is malloc'ed. */
-int hz_linear_coupling_declare(hze_build* b, void** impl, hze_dof_kind kind, const char* force_name,
+int hzc_linear_coupling_declare(hze_build* b, void** impl, hze_dof_kind kind, const char* force_name,
                                const char* force_unit, const char* defl_unit);
-void hz_linear_coupling_forces(const void* impl, const hze_eval* ev, double* f, double* g);
-void hz_linear_coupling_jacobian(const void* impl, const hze_eval* ev, hze_jac* jac);
-void hz_linear_coupling_outputs(const void* impl, const hze_eval* ev, double* out);
-double hz_linear_coupling_energy(const void* impl, const hze_eval* ev);
-void hz_linear_coupling_destroy(void* impl);
+void hzc_linear_coupling_forces(const void* impl, const hze_eval* ev, double* f, double* g);
+void hzc_linear_coupling_jacobian(const void* impl, const hze_eval* ev, hze_jac* jac);
+void hzc_linear_coupling_outputs(const void* impl, const hze_eval* ev, double* out);
+double hzc_linear_coupling_energy(const void* impl, const hze_eval* ev);
+void hzc_linear_coupling_destroy(void* impl);
 
 #endif

@@ -8,7 +8,7 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "hertz.h"
+#include "hertz_element.h"
 
 enum { P_INPUT, P_QUANTITY, P_TAU, P_GAIN, P_Y0, NPARAM };
 
@@ -47,9 +47,8 @@ static int declare(hze_build* b, void** impl) {
   int ang = hze_dof_kind_of(b, u) == HZE_ANGLE;
   static const char* units[2][2] = {{"m", "m/s"}, {"rad", "rad/s"}};
   /* the smallest output that matters: the input's, through the gain */
-  hz_state_kind kind = s->velocity ? (ang ? HZ_KIND_ANGULAR_VELOCITY : HZ_KIND_VELOCITY)
-                                   : (ang ? HZ_KIND_ANGLE : HZ_KIND_DISPLACEMENT);
-  double scale = hz_atol_scale(kind) * (s->gain != 0 ? fabs(s->gain) : 1.0);
+  double scale = hze_atol_scale(hze_dof_kind_of(b, u), s->velocity) *
+                 (s->gain != 0 ? fabs(s->gain) : 1.0);
   const char* unit = s->gain == 1.0 ? units[ang][s->velocity] : "";
   int y = hze_new_state(b, "y", unit, hze_real(b, P_Y0), scale);
   if (y == HZE_FAILED) return 1;

@@ -10,7 +10,7 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "hertz.h"
+#include "hertz_element.h"
 
 enum { P_A, P_B, P_FC, P_FS, P_VS, P_S0, P_S1, P_S2, NPARAM };
 

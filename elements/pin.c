@@ -160,6 +160,7 @@ const hze_type hze_pin_type = {
         "to the centre of body B: planet pins, offset couplings.",
     .params = params,
     .nparam = NPARAM,
+    .flags = HZE_TYPE_CARRIES,
     .declare = declare,
     .destroy = destroy,
     .forces = forces,

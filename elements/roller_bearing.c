@@ -39,9 +39,9 @@
 #define SLIP_CAGE_TERMS 16  /* sinusoids in the cage's phase jitter */
 #define SLIP_ROLLER_TERMS 4 /* sinusoids in each roller's jitter in its pocket */
 
-/* a defect record: the fields both bearings have (HZU_PIT_*), then this one's */
+/* a defect record: the fields both bearings have (HZB_PIT_*), then this one's */
 enum {
-  D_ROLLER = HZU_PIT_WHICH,
+  D_ROLLER = HZB_PIT_WHICH,
   D_LENGTH, /* the roller's own: the pit's axial extent */
   D_NFIELD
 };
@@ -49,17 +49,17 @@ enum {
 enum { STIFF_PALMGREN, STIFF_GIVEN };
 
 static const hze_param defect_fields[D_NFIELD] = {
-    [HZU_PIT_RACE] = {"race", HZE_ENUM, "", 0, 0, 0, HZE_REQUIRED, "outer|inner|roller|ball",
+    [HZB_PIT_RACE] = {"race", HZE_ENUM, "", 0, 0, 0, HZE_REQUIRED, "outer|inner|roller|ball",
                 "where the pit is (ball: the same as roller, so a model can switch bearing type "
                 "without renaming its faults)", NULL, 0},
-    [HZU_PIT_WIDTH] = {"width", HZE_REAL, "m", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL,
+    [HZB_PIT_WIDTH] = {"width", HZE_REAL, "m", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL,
                  "circumferential width Wd", NULL, 0},
-    [HZU_PIT_DEPTH] = {"depth", HZE_REAL, "m", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL,
+    [HZB_PIT_DEPTH] = {"depth", HZE_REAL, "m", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL,
                  "depth H", NULL, 0},
-    [HZU_PIT_ANGLE] = {"angle", HZE_REAL, "rad", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
+    [HZB_PIT_ANGLE] = {"angle", HZE_REAL, "rad", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
                  "centre: outer race, fixed; inner race, at t = 0 (turns with the shaft); roller, "
                  "spin phase", NULL, 0},
-    [HZU_PIT_PROFILE] = {"profile", HZE_ENUM, "", 0, 0, 0, 0, "rect|halfsine|step",
+    [HZB_PIT_PROFILE] = {"profile", HZE_ENUM, "", 0, 0, 0, 0, "rect|halfsine|step",
                    "drop across the pit: step with C1 edges, half-sine, or the exact step", NULL, 0},
     [D_ROLLER] = {"roller", HZE_INT, "", 1, 1, 1000, 0, NULL,
                   "which roller (roller defects), 1-based", NULL, 0},
@@ -153,7 +153,7 @@ typedef struct jitter {
 } jitter;
 
 typedef struct bearing {
-  hzu_races r;
+  hzb_races r;
   int nr, clip;
   double dr, lr, dm, gamma, half_clear;
   double cage; /* omega_cage / omega_shaft */
@@ -162,7 +162,7 @@ typedef struct bearing {
   double k1; /* one race contact (metadata) */
   double slip;
   int ndef;
-  hzu_pit def[HZU_MAX_PITS];
+  hzb_pit def[HZB_MAX_PITS];
   double* ci; /* (nr) cos and sin of 2 pi i / Z */
   double* si;
   double* slip_tab; /* 3 SLIP_CAGE_TERMS (a, nu, psi) + nr 2 SLIP_ROLLER_TERMS (A, B); NULL if no
@@ -280,18 +280,18 @@ static int check(hze_build* b) {
   double dr = hze_real(b, P_DR), dm = hze_real(b, P_DM);
   if (!(dr < dm))
     return hze_fail(b, P_DR, "%g m is not smaller than the pitch diameter %g m", dr, dm);
-  hzu_bearing_geometry g = {hze_int(b, P_NR), dr, dm, "roller"};
-  if (hzu_bearing_fits(b, P_NR, &g)) return 1;
+  hzb_bearing_geometry g = {hze_int(b, P_NR), dr, dm, "roller"};
+  if (hzb_bearing_fits(b, P_NR, &g)) return 1;
   if (hze_enum(b, P_METHOD) == STIFF_GIVEN && !hze_is_set(b, P_K))
     return hze_fail(b, P_K, "is required when stiffness = \"given\"");
-  return hzu_pits_check(b, P_DEFECTS, D_NFIELD, &g);
+  return hzb_pits_check(b, P_DEFECTS, D_NFIELD, &g);
 }
 
 static int declare(hze_build* b, void** impl) {
   bearing* s = calloc(1, sizeof *s);
   if (!s) return hze_fail(b, -1, "out of memory");
   *impl = s;
-  if (hzu_races_bind(b, &s->r, P_INNER, P_OUTER, P_SHAFT, P_OUTER_SHAFT, P_SPEED)) return 1;
+  if (hzb_races_bind(b, &s->r, P_INNER, P_OUTER, P_SHAFT, P_OUTER_SHAFT, P_SPEED)) return 1;
   s->nr = hze_int(b, P_NR);
   s->dr = hze_real(b, P_DR);
   s->lr = hze_real(b, P_LR);
@@ -318,8 +318,8 @@ static int declare(hze_build* b, void** impl) {
     double klin = (10.0 / 9.0) * s->k * pow(hze_real(b, P_DELTA0), 1.0 / 9.0);
     s->c = 2.0 * hze_real(b, P_ZETA) * sqrt(mr * klin);
   }
-  hzu_bearing_geometry g = {s->nr, s->dr, s->dm, "roller"};
-  s->ndef = hzu_pits_build(b, P_DEFECTS, D_NFIELD, &g, hze_bool(b, P_CURVATURE), D_LENGTH, s->lr,
+  hzb_bearing_geometry g = {s->nr, s->dr, s->dm, "roller"};
+  s->ndef = hzb_pits_build(b, P_DEFECTS, D_NFIELD, &g, hze_bool(b, P_CURVATURE), D_LENGTH, s->lr,
                            s->def);
   s->ci = hze_alloc(b, (size_t)s->nr, sizeof *s->ci);
   s->si = hze_alloc(b, (size_t)s->nr, sizeof *s->si);
@@ -366,8 +366,8 @@ typedef struct cage_state {
  * (physics.md 13.3).  Per outer-race radian the cage turns by 1 - rate and the spin by
  * -spin_rate: d/d tho of a defect's drop is minus its d/d th. */
 static void cage_at(const bearing* s, const hze_eval* ev, cage_state* k, int rates) {
-  k->th = hzu_races_shaft(&s->r, ev);
-  k->tho = hzu_races_outer(&s->r, ev);
+  k->th = hzb_races_shaft(&s->r, ev);
+  k->tho = hzb_races_outer(&s->r, ev);
   k->rel = s->r.tho >= 0 ? k->th - k->tho : k->th;
   k->rates = rates;
   double j = 0.0, dj = 0.0;
@@ -393,7 +393,7 @@ static void cage_at(const bearing* s, const hze_eval* ev, cage_state* k, int rat
  * extra drop and derivative go to p (at most 2 per defect). */
 typedef struct slices {
   int n;
-  double w[2 * HZU_MAX_PITS], drop[2 * HZU_MAX_PITS], ddth[2 * HZU_MAX_PITS];
+  double w[2 * HZB_MAX_PITS], drop[2 * HZB_MAX_PITS], ddth[2 * HZB_MAX_PITS];
 } slices;
 
 static double defect_drop(const bearing* s, const cage_state* k, int i, double phi, double rate,
@@ -402,11 +402,11 @@ static double defect_drop(const bearing* s, const cage_state* k, int i, double p
   *dth = 0.0;
   p->n = 0;
   for (int m = 0; m < s->ndef; m++) {
-    const hzu_pit* d = &s->def[m];
+    const hzb_pit* d = &s->def[m];
     double off[2], r, h, dh;
-    int noff = hzu_pit_offsets(d, i, phi, rate, k->th, k->tho, k->spin, k->spin_rate, off, &r);
+    int noff = hzb_pit_offsets(d, i, phi, rate, k->th, k->tho, k->spin, k->spin_rate, off, &r);
     for (int j = 0; j < noff; j++) {
-      if (!hzu_pit_depth(d, off[j], r, &h, &dh)) continue;
+      if (!hzb_pit_depth(d, off[j], r, &h, &dh)) continue;
       if (d->frac >= 1.0) {
         sum += h;
         *dth += dh;
@@ -441,7 +441,7 @@ static double slice_load(double K, double w, double delta, double* dq) {
 static void roller_state(const bearing* s, const hze_eval* ev, const cage_state* k, int i,
                          roller* b) {
   double dx, dy, dvx, dvy;
-  hzu_races_relative(&s->r, ev, &dx, &dy, &dvx, &dvy);
+  hzb_races_relative(&s->r, ev, &dx, &dy, &dvx, &dvy);
   double phi_off = 2.0 * M_PI * i / s->nr;
   b->c = k->c0 * s->ci[i] - k->s0 * s->si[i]; /* cos(base + 2 pi i / Z) */
   b->s = k->s0 * s->ci[i] + k->c0 * s->si[i];
@@ -508,7 +508,7 @@ static void forces(const void* impl, const hze_eval* ev, double* f, double* g) {
     fx += b.q * b.c;
     fy += b.q * b.s;
   }
-  hzu_races_push(&s->r, f, fx, fy);
+  hzb_races_push(&s->r, f, fx, fy);
 }
 
 static void jacobian(const void* impl, const hze_eval* ev, hze_jac* jac) {
@@ -519,8 +519,8 @@ static void jacobian(const void* impl, const hze_eval* ev, hze_jac* jac) {
     roller b;
     roller_state(s, ev, &k, i, &b);
     if (!b.loaded) continue;
-    hzu_load l = {b.c, b.s, b.rate, b.q, b.kq, b.kth, b.ktho, b.dvel_dth, b.dvel_dtho};
-    hzu_races_jacobian(&s->r, s->c, &l, jac);
+    hzb_load l = {b.c, b.s, b.rate, b.q, b.kq, b.kth, b.ktho, b.dvel_dth, b.dvel_dtho};
+    hzb_races_jacobian(&s->r, s->c, &l, jac);
   }
 }
 
@@ -566,13 +566,13 @@ static double energy(const void* impl, const hze_eval* ev) {
 static void metadata(const void* impl, const hze_eval* ev, hze_meta* m) {
   const bearing* s = impl;
   double w = (s->r.th >= 0 ? ev->v[s->r.th] : s->r.speed) - (s->r.tho >= 0 ? ev->v[s->r.tho] : 0.0);
-  hzu_bearing_geometry g = {s->nr, s->dr, s->dm, "roller"};
-  hzu_bearing_frequencies(m, &g, s->gamma, w);
+  hzb_bearing_geometry g = {s->nr, s->dr, s->dm, "roller"};
+  hzb_bearing_frequencies(m, &g, s->gamma, w);
   hze_meta_real(m, "k_contact", s->k, "N/m^(10/9)");
   hze_meta_real(m, "k_race_contact", s->k1, "N/m^(10/9)");
   hze_meta_real(m, "c_contact", s->c, "N*s/m");
   hze_meta_real(m, "slip", s->slip, "");
-  hzu_pits_describe(m, s->def, s->ndef, "roller");
+  hzb_pits_describe(m, s->def, s->ndef, "roller");
 }
 
 const hze_type hze_roller_bearing_type = {

@@ -8,7 +8,7 @@
 #include <stdio.h>
 #include <string.h>
 
-int hzu_races_bind(hze_build* b, hzu_races* r, int p_inner, int p_outer, int p_shaft,
+int hzb_races_bind(hze_build* b, hzb_races* r, int p_inner, int p_outer, int p_shaft,
                    int p_outer_shaft, int p_speed) {
   r->xi = hze_bind_dof(b, p_inner, "x", HZE_FORCED);
   r->yi = hze_bind_dof(b, p_inner, "y", HZE_FORCED);
@@ -29,7 +29,7 @@ int hzu_races_bind(hze_build* b, hzu_races* r, int p_inner, int p_outer, int p_s
 
 /* Q acts along (c, s) on the outer race and against it on the inner: d(-+Q dir)/d(state), where
  * the direction turns with the shaft at `rate` and with the outer race at 1 - rate. */
-void hzu_races_jacobian(const hzu_races* r, double cd, const hzu_load* l, hze_jac* jac) {
+void hzb_races_jacobian(const hzb_races* r, double cd, const hzb_load* l, hze_jac* jac) {
   const int n = r->nloc;
   const int rows[4] = {r->xi, r->yi, r->xo, r->yo};
   const double rsign[4] = {-1, -1, 1, 1};
@@ -62,72 +62,72 @@ void hzu_races_jacobian(const hzu_races* r, double cd, const hzu_load* l, hze_ja
 
 static int race_of(double field) {
   int race = (int)field;
-  return race >= HZU_RACE_ELEMENT ? HZU_RACE_ELEMENT : race;
+  return race >= HZB_RACE_ELEMENT ? HZB_RACE_ELEMENT : race;
 }
 
 /* the diameter of the circle a pit lies on: the outer raceway, the inner, the element */
-static double race_diameter(int race, const hzu_bearing_geometry* g) {
-  return race == HZU_RACE_OUTER ? g->dm + g->d : race == HZU_RACE_INNER ? g->dm - g->d : g->d;
+static double race_diameter(int race, const hzb_bearing_geometry* g) {
+  return race == HZB_RACE_OUTER ? g->dm + g->d : race == HZB_RACE_INNER ? g->dm - g->d : g->d;
 }
 
-int hzu_bearing_fits(hze_build* b, int p_n, const hzu_bearing_geometry* g) {
+int hzb_bearing_fits(hze_build* b, int p_n, const hzb_bearing_geometry* g) {
   if (g->n * g->d >= M_PI * g->dm)
     return hze_fail(b, p_n, "%d %ss of %g m do not fit on the pitch circle (%g m)", g->n, g->one,
                     g->d, M_PI * g->dm);
   return 0;
 }
 
-int hzu_pits_check(hze_build* b, int p_defects, int stride, const hzu_bearing_geometry* g) {
+int hzb_pits_check(hze_build* b, int p_defects, int stride, const hzb_bearing_geometry* g) {
   int n;
   const double* d = hze_records(b, p_defects, &n);
-  if (n > HZU_MAX_PITS)
-    return hze_fail(b, p_defects, "at most %d defects, got %d", HZU_MAX_PITS, n);
+  if (n > HZB_MAX_PITS)
+    return hze_fail(b, p_defects, "at most %d defects, got %d", HZB_MAX_PITS, n);
   for (int i = 0; i < n; i++) {
     const double* r = d + (size_t)i * (size_t)stride;
-    int race = race_of(r[HZU_PIT_RACE]);
+    int race = race_of(r[HZB_PIT_RACE]);
     double circ = M_PI * race_diameter(race, g);
-    if (r[HZU_PIT_WIDTH] >= circ)
+    if (r[HZB_PIT_WIDTH] >= circ)
       return hze_fail(b, p_defects,
                       "defect %d: width %g m is not smaller than the %s circumference %g m", i + 1,
-                      r[HZU_PIT_WIDTH], race == HZU_RACE_ELEMENT ? g->one : "race", circ);
-    if (race == HZU_RACE_ELEMENT && r[HZU_PIT_WHICH] > g->n)
+                      r[HZB_PIT_WIDTH], race == HZB_RACE_ELEMENT ? g->one : "race", circ);
+    if (race == HZB_RACE_ELEMENT && r[HZB_PIT_WHICH] > g->n)
       return hze_fail(b, p_defects, "defect %d: %s %d, but the bearing has %d %ss", i + 1, g->one,
-                      (int)r[HZU_PIT_WHICH], g->n, g->one);
+                      (int)r[HZB_PIT_WHICH], g->n, g->one);
   }
   return 0;
 }
 
-int hzu_pits_build(hze_build* b, int p_defects, int stride, const hzu_bearing_geometry* g,
-                   int curvature, int length_field, double length, hzu_pit* pits) {
+int hzb_pits_build(hze_build* b, int p_defects, int stride, const hzb_bearing_geometry* g,
+                   int curvature, int length_field, double length, hzb_pit* pits) {
   int n;
   const double* d = hze_records(b, p_defects, &n);
-  if (n > HZU_MAX_PITS) n = HZU_MAX_PITS; /* hzu_pits_check refused more */
+  if (n > HZB_MAX_PITS) n = HZB_MAX_PITS; /* hzb_pits_check refused more */
   double rb = 0.5 * g->d;
   for (int i = 0; i < n; i++) {
     const double* r = d + (size_t)i * (size_t)stride;
-    hzu_pit* p = &pits[i];
-    p->race = race_of(r[HZU_PIT_RACE]);
-    p->profile = (int)r[HZU_PIT_PROFILE];
-    p->which = (int)r[HZU_PIT_WHICH] - 1;
-    p->angle = r[HZU_PIT_ANGLE];
+    hzb_pit* p = &pits[i];
+    p->race = race_of(r[HZB_PIT_RACE]);
+    p->profile = (int)r[HZB_PIT_PROFILE];
+    p->which = (int)r[HZB_PIT_WHICH] - 1;
+    p->angle = r[HZB_PIT_ANGLE];
     double l = length_field >= 0 ? r[length_field] : 0.0;
     p->frac = l > 0 && l < length ? l / length : 1.0;
-    double w = r[HZU_PIT_WIDTH], hw = 0.5 * w;
+    double w = r[HZB_PIT_WIDTH], hw = 0.5 * w;
     double race_d = race_diameter(p->race, g);
     p->half = w / race_d;
     /* the element's sagitta over the chord; physics.md 3.4 (db/2, not H/2) and 10.3 */
     double drop = hw < rb ? rb - sqrt(rb * rb - hw * hw) : rb;
-    if (curvature && p->race != HZU_RACE_ELEMENT) {
+    if (curvature && p->race != HZB_RACE_ELEMENT) {
       double R = 0.5 * race_d, sag = hw < R ? R - sqrt(R * R - hw * hw) : R;
-      drop += p->race == HZU_RACE_OUTER ? -sag : sag;
+      drop += p->race == HZB_RACE_OUTER ? -sag : sag;
     }
-    p->drop = fmin(r[HZU_PIT_DEPTH], fmax(drop, 0.0));
+    p->drop = fmin(r[HZB_PIT_DEPTH], fmax(drop, 0.0));
   }
   return n;
 }
 
 /* physics.md 3.5; 10.5 is the same with a zero contact angle */
-void hzu_bearing_frequencies(hze_meta* m, const hzu_bearing_geometry* g, double gamma, double w) {
+void hzb_bearing_frequencies(hze_meta* m, const hzb_bearing_geometry* g, double gamma, double w) {
   double fr = fabs(w) / (2 * M_PI);
   hze_meta_real(m, "fr", fr, "Hz");
   hze_meta_real(m, "FTF", 0.5 * fr * (1 - gamma), "Hz");
@@ -137,7 +137,7 @@ void hzu_bearing_frequencies(hze_meta* m, const hzu_bearing_geometry* g, double 
   hze_meta_real(m, "2BSF", g->dm * fr / g->d * (1 - gamma * gamma), "Hz");
 }
 
-void hzu_pits_describe(hze_meta* m, const hzu_pit* pits, int n, const char* element) {
+void hzb_pits_describe(hze_meta* m, const hzb_pit* pits, int n, const char* element) {
   static const char* profiles[] = {"rect", "halfsine", "step", "edge"};
   const char* races[] = {"outer", "inner", element};
   char buf[512] = "";

@@ -16,11 +16,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-uint64_t hzu_slip_seed(uint64_t seed, const char* name, uint64_t k) {
+uint64_t hzb_slip_seed(uint64_t seed, const char* name, uint64_t k) {
   return hze_rng_seed(seed, name, k);
 }
 
-static int build(hzu_slip* p, double amp, double corr_revs, uint64_t seed, int integrate) {
+static int build(hzb_slip* p, double amp, double corr_revs, uint64_t seed, int integrate) {
   memset(p, 0, sizeof *p);
   if (!(amp > 0) || !(corr_revs > 0)) return 0;
   /* the cumulative walk needs a long period (its wrap is a jump in mean speed, never seen in a
@@ -37,7 +37,7 @@ static int build(hzu_slip* p, double amp, double corr_revs, uint64_t seed, int i
   p->val = calloc((size_t)n, sizeof *p->val);
   p->der = calloc((size_t)n, sizeof *p->der);
   if (!p->val || !p->der) {
-    hzu_slip_free(p);
+    hzb_slip_free(p);
     return -1;
   }
   p->n = n;
@@ -67,22 +67,22 @@ static int build(hzu_slip* p, double amp, double corr_revs, uint64_t seed, int i
   return 0;
 }
 
-int hzu_slip_walk(hzu_slip* p, double slip, double corr_revs, uint64_t seed) {
+int hzb_slip_walk(hzb_slip* p, double slip, double corr_revs, uint64_t seed) {
   int rc = build(p, 1.0, corr_revs, seed, 1);
   if (rc || !p->n) return rc;
   if (!(slip > 0)) {
-    hzu_slip_free(p);
+    hzb_slip_free(p);
     return 0;
   }
   for (int j = 0; j < p->n; j++) p->val[j] *= slip, p->der[j] *= slip;
   return 0;
 }
 
-int hzu_slip_jitter(hzu_slip* p, double rms, double corr_revs, uint64_t seed) {
+int hzb_slip_jitter(hzb_slip* p, double rms, double corr_revs, uint64_t seed) {
   return build(p, rms, corr_revs, seed, 0);
 }
 
-double hzu_slip_eval(const hzu_slip* p, double th, double* d) {
+double hzb_slip_eval(const hzb_slip* p, double th, double* d) {
   if (!p->n) {
     *d = 0.0;
     return 0.0;
@@ -100,7 +100,7 @@ double hzu_slip_eval(const hzu_slip* p, double th, double* d) {
          (f3 - f2) * m1;
 }
 
-void hzu_slip_free(hzu_slip* p) {
+void hzb_slip_free(hzb_slip* p) {
   free(p->val);
   free(p->der);
   memset(p, 0, sizeof *p);

@@ -6,18 +6,18 @@
 
 #include "linear_coupling.h"
 
-static const hze_param params[HZ_LC_NPARAM] = {
-    [HZ_LC_A] = {"a", HZE_DOF, "", 0, 0, 0, HZE_REQUIRED, NULL, "first DOF (a translation)", NULL, 0},
-    [HZ_LC_B] = {"b", HZE_DOF, "", 0, 0, 0, HZE_MAY_BE_GROUND, NULL,
+static const hze_param params[HZC_LC_NPARAM] = {
+    [HZC_LC_A] = {"a", HZE_DOF, "", 0, 0, 0, HZE_REQUIRED, NULL, "first DOF (a translation)", NULL, 0},
+    [HZC_LC_B] = {"b", HZE_DOF, "", 0, 0, 0, HZE_MAY_BE_GROUND, NULL,
                  "second DOF, or \"ground\" (default)", NULL, 0},
-    [HZ_LC_K] = {"k", HZE_REAL, "N/m", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL,
+    [HZC_LC_K] = {"k", HZE_REAL, "N/m", 0, 0, HUGE_VAL, HZE_REQUIRED | HZE_MIN_EXCLUSIVE, NULL,
                  "stiffness", NULL, 0},
-    [HZ_LC_C] = {"c", HZE_REAL, "N*s/m", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
+    [HZC_LC_C] = {"c", HZE_REAL, "N*s/m", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
                  "viscous damping (negative: self-excitation, with a warning)", NULL, 0},
 };
 
 static int declare(hze_build* b, void** impl) {
-  return hz_linear_coupling_declare(b, impl, HZE_DISPLACEMENT, "force", "N", "m");
+  return hzc_linear_coupling_declare(b, impl, HZE_DISPLACEMENT, "force", "N", "m");
 }
 
 const hze_type hze_spring_type = {
@@ -25,11 +25,11 @@ const hze_type hze_spring_type = {
     .name = "spring",
     .doc = "Linear spring-damper between two translational DOFs or a DOF and ground.",
     .params = params,
-    .nparam = HZ_LC_NPARAM,
+    .nparam = HZC_LC_NPARAM,
     .declare = declare,
-    .destroy = hz_linear_coupling_destroy,
-    .forces = hz_linear_coupling_forces,
-    .jacobian = hz_linear_coupling_jacobian,
-    .outputs = hz_linear_coupling_outputs,
-    .energy = hz_linear_coupling_energy,
+    .destroy = hzc_linear_coupling_destroy,
+    .forces = hzc_linear_coupling_forces,
+    .jacobian = hzc_linear_coupling_jacobian,
+    .outputs = hzc_linear_coupling_outputs,
+    .energy = hzc_linear_coupling_energy,
 };

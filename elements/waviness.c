@@ -13,14 +13,14 @@
 
 #include "hertz_element.h"
 
-int hzu_waviness(hzu_slip* p, double rms, int lmax, uint64_t seed) {
+int hzb_waviness(hzb_slip* p, double rms, int lmax, uint64_t seed) {
   memset(p, 0, sizeof *p);
   if (!(rms > 0) || lmax < 2) return 0;
   int per_rev = 8 * lmax;
   p->val = calloc((size_t)per_rev, sizeof *p->val);
   p->der = calloc((size_t)per_rev, sizeof *p->der);
   if (!p->val || !p->der) {
-    hzu_slip_free(p);
+    hzb_slip_free(p);
     return -1;
   }
   p->n = per_rev;

@@ -39,8 +39,9 @@ extern "C" {
 #endif
 
 /* Bumped whenever hze_type or any function below changes in a way that breaks binaries.
- * 2: element states (hze_eval.z, hze_jac's z blocks, hze_type.rates, hze_new_state). */
-#define HZE_ABI_VERSION 2
+ * 2: element states (hze_eval.z, hze_jac's z blocks, hze_type.rates, hze_new_state).
+ * 3: hze_type.mesh (what a gear mesh publishes for the planetary frequencies). */
+#define HZE_ABI_VERSION 3
 
 #define HZE_GROUND (-1)  /* returned by hze_bind_dof for a reference to ground */
 #define HZE_FAILED (-2)  /* returned by hze_bind_dof / hze_new_dof / hze_new_state on failure
@@ -168,6 +169,11 @@ void hze_state_reads(hze_build* b, int state, int local);
 /* The force on bound DOF `local` (which must be forced) depends on z_state. */
 void hze_state_drives(hze_build* b, int state, int local);
 
+/* The engine's default absolute-tolerance scale of a quantity of this kind (m, rad, m/s or
+ * rad/s: velocity 0 or 1), the one the DOFs get (hz_atol_scale): a state that follows such a
+ * quantity (a filter of a displacement) declares it, times its gain, as its scale. */
+double hze_atol_scale(hze_dof_kind kind, int velocity);
+
 /* Reserve n doubles of per-run scratch (ev->work). */
 void hze_reserve_work(hze_build* b, int n);
 
@@ -235,6 +241,21 @@ int hze_table_column(hze_table* t, int j, const char* name, const char* unit);
 int hze_table_value(hze_table* t, int j, const char* name, const char* unit, double v);
 void hze_table_free(hze_table* t);
 
+/* ---- what a gear mesh publishes -------------------------------------------------------- */
+
+/* A mesh between two gears, as the engine's analyses see it (the planetary frequencies, the
+ * carried bodies of the operating point): the local indices (as bound in declare, or
+ * HZE_GROUND) of the two members' rotations and of the carrier rotation that turns the centre
+ * line, their tooth counts, and whether the gear is a ring.  In a planetary set the sun is the
+ * pinion of the external meshes, the ring the gear of the internal ones, the planets the others
+ * (physics.md 13.6). */
+typedef struct hze_mesh {
+  int pinion, gear; /* local indices of the members' rotations */
+  int carrier;      /* local index of the carrier's rotation, or HZE_GROUND: fixed centre line */
+  int z_pinion, z_gear;
+  int internal;     /* 1: the gear is a ring (internal teeth) */
+} hze_mesh;
+
 /* ---- the vtable ------------------------------------------------------------------------- */
 
 typedef struct hze_type {
@@ -273,10 +294,16 @@ typedef struct hze_type {
    * its text in msg (n bytes; the engine prefixes the element's file:line and name).  work is the
    * element's scratch as the run left it. */
   int (*after_run)(const void* impl, const double* work, char* msg, int n);
+
+  /* A gear mesh (may be NULL: the element is none): fills `out` from the compiled impl and
+   * returns 1, or 0 when this instance is no mesh. */
+  int (*mesh)(const void* impl, hze_mesh* out);
 } hze_type;
 
 /* hze_type.flags */
 #define HZE_TYPE_CREATES_DOFS 1u /* declare() calls hze_new_dof; compiled before all others */
+#define HZE_TYPE_CARRIES 2u      /* every angle it binds carries the points it binds round it (a
+                                    pin on a carrier): the operating point's carried bodies */
 
 /* ---- out-of-tree elements --------------------------------------------------------------- */
 

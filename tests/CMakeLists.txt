@@ -3,7 +3,7 @@ function(hertz_test name)
   add_executable(${name} ${name}.c)
   target_link_libraries(${name} PRIVATE hertz_core)
   target_compile_definitions(${name} PRIVATE HZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}" _DEFAULT_SOURCE)
-  target_include_directories(${name} PRIVATE ${HERTZ_ENGINE_PRIVATE_INCLUDES})
+  target_include_directories(${name} PRIVATE ${HERTZ_ENGINE_PRIVATE_INCLUDES} ${PROJECT_SOURCE_DIR}/elements)
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
 

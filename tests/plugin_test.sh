@@ -68,8 +68,8 @@ refuse() { # NAME DEFINE MESSAGE
   local rc=$?
   if [ $rc -ne 0 ] && grep -qF -- "$3" "$work/err"; then ok "$1 -> $(head -1 "$work/err")"; else bad "$1: rc $rc, $(cat "$work/err")"; fi
 }
-refuse "wrong ABI version" BAD_ABI "built for element ABI 42, this hertz has ABI 2 (rebuild it)"
-refuse "old ABI (before element states)" OLD_ABI "built for element ABI 1, this hertz has ABI 2 (rebuild it)"
+refuse "wrong ABI version" BAD_ABI "built for element ABI 42, this hertz has ABI 3 (rebuild it)"
+refuse "old ABI (before element states)" OLD_ABI "built for element ABI 1, this hertz has ABI 3 (rebuild it)"
 refuse "missing symbol" NO_SYMBOL "does not export 'hze_plugin_entry'"
 refuse "duplicate name" DUPLICATE "element type 'spring' already exists"
 refuse "malformed table" MALFORMED "type 'no_declare' has no declare hook"

@@ -21,9 +21,9 @@ static int mesh_index(const hz_model* m) {
   return -1;
 }
 
-static hz_tvms tvms_of(const hz_model* m) {
-  hz_tvms t;
-  hz_gear_mesh_tvms(m->elem_impl[mesh_index(m)], &t);
+static hzg_tvms tvms_of(const hz_model* m) {
+  hzg_tvms t;
+  hzg_gear_mesh_tvms(m->elem_impl[mesh_index(m)], &t);
   return t;
 }
 
@@ -35,7 +35,7 @@ static void test_contact_ratio(void) {
     snprintf(b, sizeof b, "%d", pairs[i][1]);
     hz_override sets[2] = {{"z1", a}, {"z2", b}};
     hz_model* m = mesh_model(sets, 2);
-    hz_tvms t = tvms_of(m);
+    hzg_tvms t = tvms_of(m);
     /* closed form, physics.md 2.1 */
     double mm = 1.5e-3, a0 = 20 * M_PI / 180;
     double r1 = mm * pairs[i][0] / 2, r2 = mm * pairs[i][1] / 2;
@@ -60,7 +60,7 @@ static void test_contact_ratio(void) {
 
 static void test_stiffness(void) {
   hz_model* m = mesh_model(NULL, 0);
-  hz_tvms t = tvms_of(m);
+  hzg_tvms t = tvms_of(m);
   double per_width = t.k_mean / 25e-3 / 1e9; /* N/(mm um) = 1e9 N/m^2 */
   CHECK(per_width > 17 && per_width < 21, "mean stiffness per width %.2f N/(mm um), ISO 6336 band 17-21", per_width);
   CHECK(t.k_min / t.k_max > 0.5 && t.k_min / t.k_max < 0.7, "single/double pair ratio %.3f, ~0.6", t.k_min / t.k_max);
@@ -73,13 +73,13 @@ static void test_stiffness(void) {
   /* without the fillet foundation much stiffer */
   hz_override nf[1] = {{"fillet", "none"}};
   hz_model* m2 = mesh_model(nf, 1);
-  hz_tvms t2 = tvms_of(m2);
+  hzg_tvms t2 = tvms_of(m2);
   CHECK(t2.k_mean > 1.8 * t.k_mean, "without the fillet term: %.4g vs %.4g (physics.md 2.4: ~2.5x)", t2.k_mean, t.k_mean);
   printf("  --  without fillet foundation %.2fx stiffer\n", t2.k_mean / t.k_mean);
   /* straight-line root angle: softer pinion fillet, softer mesh (~10%) */
   hz_override st[1] = {{"root_angle", "straight"}};
   hz_model* m3 = mesh_model(st, 1);
-  hz_tvms t3 = tvms_of(m3);
+  hzg_tvms t3 = tvms_of(m3);
   CHECK(t3.k_mean < 0.97 * t.k_mean && t3.k_mean > 0.8 * t.k_mean, "straight root angle: %.4g vs %.4g", t3.k_mean, t.k_mean);
   printf("  --  straight-line root angle: mesh %.1f%% softer\n", 100 * (1 - t3.k_mean / t.k_mean));
   hz_model_free(m);
@@ -93,7 +93,7 @@ static void spall_dip(const char* w, const char* l, double* area, double* kmin, 
   hz_override sets[2] = {{"spall_width_mm", w}, {"spall_length_mm", l}};
   hz_model* h = mesh_model(NULL, 0);
   hz_model* s = mesh_model(sets, 2);
-  hz_tvms th = tvms_of(h), ts = tvms_of(s);
+  hzg_tvms th = tvms_of(h), ts = tvms_of(s);
   *area = 0, *kmin = HUGE_VAL, *len = 0, *dips = 0, *pair_min = HUGE_VAL;
   int in = 0;
   for (int i = 0; i < ts.n; i++) {
@@ -126,13 +126,13 @@ static void test_spall(void) {
   /* a spall on a gear tooth: the table spans lcm(23, 84) mesh periods and dips once */
   hz_override g[3] = {{"spall_width_mm", "10"}, {"spall_length_mm", "1"}, {"spall_member", "gear"}};
   hz_model* mg = mesh_model(g, 3);
-  hz_tvms tg = tvms_of(mg);
+  hzg_tvms tg = tvms_of(mg);
   CHECK(tg.n == 23 * 84 * (tg.n / (23 * 84)) && tg.n / (23 * 84) == 64, "gear spall table: %d points", tg.n);
   hz_model_free(mg);
 }
 
 /* direct beam integration along the tooth's centre line (x), physics.md 2.2-2.3 */
-static void beam(const hz_tooth* t, double a1, double E, double nu, double W, double out[3]) {
+static void beam(const hzg_tooth* t, double a1, double E, double nu, double W, double out[3]) {
   const double rb = t->rb, a2 = t->alpha2;
   double d = rb * ((a1 + a2) * sin(a1) + cos(a1) - cos(a2));
   double h = rb * ((a1 + a2) * cos(a1) - sin(a1));
@@ -170,7 +170,7 @@ static void beam(const hz_tooth* t, double a1, double E, double nu, double W, do
 /* ring tooth: trapezoids along the centre line x, the section at each x found by bisection on the
  * involute, half-angle from the tooth/space swap: psi(r) = pi/2Z - inv a0 + inv a(r) */
 static double inv_(double a) { return tan(a) - a; }
-static void ring_beam(const hz_tooth* t, double rc, double E, double nu, double W, double out[3]) {
+static void ring_beam(const hzg_tooth* t, double rc, double E, double nu, double W, double out[3]) {
   const double rb = t->rb, a0 = acos(rb / t->r);
 #define PSI(r) (M_PI / (2.0 * t->z) - inv_(a0) + inv_(acos(rb / (r))))
   double a1 = acos(rb / rc) + PSI(rc), xc = rc * cos(PSI(rc)), hc = rc * sin(PSI(rc));
@@ -195,7 +195,7 @@ static void ring_beam(const hz_tooth* t, double rc, double E, double nu, double 
 
 static void test_ring_integrals(void) {
   const double m = 1.5e-3, a0 = 20 * M_PI / 180, E = 206e9, nu = 0.3, W = 20e-3;
-  hz_tooth t;
+  hzg_tooth t;
   memset(&t, 0, sizeof t);
   t.z = 95;
   t.r = m * 95 / 2;
@@ -204,8 +204,8 @@ static void test_ring_integrals(void) {
   t.rf = t.r + 1.25 * m;
   double rcs[3] = {t.ra + 0.1e-3, t.r, t.r + 0.9e-3}; /* near the tip, at the pitch circle, near the root */
   for (int k = 0; k < 3; k++) {
-    hz_compliance c;
-    hz_ring_tooth_compliance(&t, rcs[k], E, nu, W, NULL, &c);
+    hzg_compliance c;
+    hzg_ring_tooth_compliance(&t, rcs[k], E, nu, W, NULL, &c);
     double b[3];
     ring_beam(&t, rcs[k], E, nu, W, b);
     char what[96];
@@ -218,7 +218,7 @@ static void test_ring_integrals(void) {
   }
   /* an internal pair's table: contact ratio and double-pair share as the closed form */
   hz_model* mr = hzt_model("tests/models/ring_pair.lua", NULL, 0);
-  hz_tvms tr = tvms_of(mr);
+  hzg_tvms tr = tvms_of(mr);
   double rp = m * 35 / 2, rbp = rp * cos(a0), rap = rp + m, rb2 = t.rb, ra2 = t.ra, ai = m * (95 - 35) / 2;
   double eps = (sqrt(rap * rap - rbp * rbp) - sqrt(ra2 * ra2 - rb2 * rb2) + ai * sin(a0)) / (M_PI * m * cos(a0));
   CHECK_REL(tr.contact_ratio, eps, 1e-12, "35/95 internal pair: contact ratio");
@@ -232,7 +232,7 @@ static void test_ring_integrals(void) {
    * engages 665 / 95 = 7 times, every 95 mesh periods, each time for at most eps periods */
   hz_override sw[1] = {{"spall_width_mm", "10"}};
   hz_model* ms = hzt_model("tests/models/ring_pair.lua", sw, 1);
-  hz_tvms ts = tvms_of(ms);
+  hzg_tvms ts = tvms_of(ms);
   int groups = 0, longest = 0, run = 0, first = -1, second = -1;
   for (int k = 0; k < ts.n; k++) {
     int low = ts.k[k] < 0.98 * tr.k[k % tr.n];
@@ -258,7 +258,7 @@ static void test_integrals(void) {
   const double m = 1.5e-3, a0 = 20 * M_PI / 180, E = 206e9, nu = 0.3, W = 25e-3;
   int zs[2] = {23, 84};
   for (int i = 0; i < 2; i++) {
-    hz_tooth t;
+    hzg_tooth t;
     memset(&t, 0, sizeof t);
     t.z = zs[i];
     t.r = m * zs[i] / 2;
@@ -272,8 +272,8 @@ static void test_integrals(void) {
     double a1s[2][2] = {{0.05, 0.3}, {0.28, 0.39}};
     for (int k = 0; k < 2; k++) {
       double a1 = a1s[i][k];
-      hz_compliance c;
-      hz_tooth_compliance(&t, a1, E, nu, W, NULL, 0, &c);
+      hzg_compliance c;
+      hzg_tooth_compliance(&t, a1, E, nu, W, NULL, 0, &c);
       double b[3];
       beam(&t, a1, E, nu, W, b);
       char what[96];

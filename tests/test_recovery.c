@@ -15,18 +15,18 @@
 /* The rect pit's drop across its edges: continuous, its derivative the one the Jacobian uses,
  * and the pit as wide (the same area under the drop) as the step it replaces. */
 static void pit_edges(void) {
-  hzu_pit p = {HZU_PROFILE_RECT, 0, 0, 0.0075777, 4.0e-6, 0.0, 1.0};
-  double w = HZU_PIT_EDGE * p.half, lo = -(p.half + 2 * w), dx = w / 1000, rate = 0.407;
+  hzb_pit p = {HZB_PROFILE_RECT, 0, 0, 0.0075777, 4.0e-6, 0.0, 1.0};
+  double w = HZB_PIT_EDGE * p.half, lo = -(p.half + 2 * w), dx = w / 1000, rate = 0.407;
   double jump = 0, area = 0, worst_d = 0, prev = 0;
   int n = (int)ceil(2 * -lo / dx);
   for (int i = 0; i <= n; i++) {
     double x = lo + i * dx, h = 0, dh = 0, hp = 0, hm = 0, d1, d2;
-    hzu_pit_depth(&p, x, rate, &h, &dh);
+    hzb_pit_depth(&p, x, rate, &h, &dh);
     if (i) jump = fmax(jump, fabs(h - prev));
     prev = h;
     area += h * dx;
-    if (hzu_pit_depth(&p, x + 1e-3 * dx, rate, &hp, &d1) &&
-        hzu_pit_depth(&p, x - 1e-3 * dx, rate, &hm, &d2))
+    if (hzb_pit_depth(&p, x + 1e-3 * dx, rate, &hp, &d1) &&
+        hzb_pit_depth(&p, x - 1e-3 * dx, rate, &hm, &d2))
       worst_d = fmax(worst_d, fabs(dh - rate * (hp - hm) / (2e-3 * dx)) / (rate * p.drop / w));
   }
   CHECK(jump < 2e-3 * p.drop,
@@ -35,13 +35,13 @@ static void pit_edges(void) {
   CHECK(worst_d < 1e-5, "rect: d(drop)/d(shaft angle) off its difference quotient by %g", worst_d);
   CHECK_REL(area, 2 * p.half * p.drop, 1e-6, "rect: area under the drop (m rad)");
   double h0 = 1, h1 = 0, dh;
-  CHECK(!hzu_pit_depth(&p, p.half + w, rate, &h0, &dh) &&
-            hzu_pit_depth(&p, p.half - w, rate, &h1, &dh) && h1 == p.drop,
-        "rect: the ramp spans +-%g of the half-width about the edge", HZU_PIT_EDGE);
-  p.profile = HZU_PROFILE_STEP; /* the exact step stays a step */
+  CHECK(!hzb_pit_depth(&p, p.half + w, rate, &h0, &dh) &&
+            hzb_pit_depth(&p, p.half - w, rate, &h1, &dh) && h1 == p.drop,
+        "rect: the ramp spans +-%g of the half-width about the edge", HZB_PIT_EDGE);
+  p.profile = HZB_PROFILE_STEP; /* the exact step stays a step */
   double hs = 0;
-  CHECK(hzu_pit_depth(&p, p.half, rate, &hs, &dh) && hs == p.drop &&
-            !hzu_pit_depth(&p, p.half * (1 + 1e-12), rate, &hs, &dh),
+  CHECK(hzb_pit_depth(&p, p.half, rate, &hs, &dh) && hs == p.drop &&
+            !hzb_pit_depth(&p, p.half * (1 + 1e-12), rate, &hs, &dh),
         "step: not the exact step at the edge");
 }
 

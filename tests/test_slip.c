@@ -9,10 +9,10 @@
 #include "test_util.h"
 
 static void test_process(void) {
-  hzu_slip p, q, r;
-  CHECK(hzu_slip_walk(&p, 0.02, 10, hzu_slip_seed(7, "b", 0)) == 0, "walk: out of memory");
-  CHECK(hzu_slip_walk(&q, 0.02, 10, hzu_slip_seed(7, "b", 0)) == 0, "walk: out of memory");
-  CHECK(hzu_slip_walk(&r, 0.02, 10, hzu_slip_seed(8, "b", 0)) == 0, "walk: out of memory");
+  hzb_slip p, q, r;
+  CHECK(hzb_slip_walk(&p, 0.02, 10, hzb_slip_seed(7, "b", 0)) == 0, "walk: out of memory");
+  CHECK(hzb_slip_walk(&q, 0.02, 10, hzb_slip_seed(7, "b", 0)) == 0, "walk: out of memory");
+  CHECK(hzb_slip_walk(&r, 0.02, 10, hzb_slip_seed(8, "b", 0)) == 0, "walk: out of memory");
   CHECK(p.n > 0 && memcmp(p.val, q.val, (size_t)p.n * sizeof *p.val) == 0,
         "same seed, different tables");
   CHECK(memcmp(p.val, r.val, (size_t)p.n * sizeof *p.val) != 0, "different seeds, same table");
@@ -21,10 +21,10 @@ static void test_process(void) {
   int n = 200000;
   for (int i = 0; i < n; i++) {
     double th = p.period * (i + 0.5) / n;
-    hzu_slip_eval(&p, th, &d);
+    hzb_slip_eval(&p, th, &d);
     s2 += d * d, s1 += d;
     double e = 1e-4, dp, dm;
-    double f = (hzu_slip_eval(&p, th + e, &dp) - hzu_slip_eval(&p, th - e, &dm)) / (2 * e);
+    double f = (hzb_slip_eval(&p, th + e, &dp) - hzb_slip_eval(&p, th - e, &dm)) / (2 * e);
     fd = fmax(fd, fabs(f - d));
     dmax = fmax(dmax, fabs(d));
   }
@@ -32,20 +32,20 @@ static void test_process(void) {
   CHECK(fabs(s1 / n) < 1e-4, "walk: mean speed fluctuation %.3g, want 0", s1 / n);
   CHECK(fd < 1e-6 * dmax, "walk: derivative off its finite difference by %.3g (of %.3g)", fd, dmax);
   double d0, d1;
-  CHECK(hzu_slip_eval(&p, 0.0, &d0) == 0.0, "walk: psi(0) = %.3g, want 0",
-        hzu_slip_eval(&p, 0.0, &d0));
-  double a = hzu_slip_eval(&p, 1.234, &d0), b = hzu_slip_eval(&p, 1.234 + p.period, &d1);
+  CHECK(hzb_slip_eval(&p, 0.0, &d0) == 0.0, "walk: psi(0) = %.3g, want 0",
+        hzb_slip_eval(&p, 0.0, &d0));
+  double a = hzb_slip_eval(&p, 1.234, &d0), b = hzb_slip_eval(&p, 1.234 + p.period, &d1);
   CHECK(fabs(a - b) < 1e-12 && fabs(d0 - d1) < 1e-12, "walk: not periodic: %.17g vs %.17g", a, b);
-  b = hzu_slip_eval(&p, 1.234 - 3 * p.period, &d1);
+  b = hzb_slip_eval(&p, 1.234 - 3 * p.period, &d1);
   CHECK(fabs(a - b) < 1e-11, "walk: negative angles: %.17g vs %.17g", a, b);
-  hzu_slip j;
-  CHECK(hzu_slip_jitter(&j, 0.01, 1.0, 3) == 0, "jitter: out of memory");
+  hzb_slip j;
+  CHECK(hzb_slip_jitter(&j, 0.01, 1.0, 3) == 0, "jitter: out of memory");
   s2 = 0;
-  for (int i = 0; i < n; i++) s2 += pow(hzu_slip_eval(&j, j.period * (i + 0.5) / n, &d), 2);
+  for (int i = 0; i < n; i++) s2 += pow(hzb_slip_eval(&j, j.period * (i + 0.5) / n, &d), 2);
   CHECK_REL(sqrt(s2 / n), 0.01, 0.01, "jitter: RMS ball wander (rad)");
-  hzu_slip z = {0};
-  CHECK(hzu_slip_eval(&z, 5.0, &d) == 0.0 && d == 0.0, "an empty process must be 0");
-  hzu_slip_free(&p), hzu_slip_free(&q), hzu_slip_free(&r), hzu_slip_free(&j);
+  hzb_slip z = {0};
+  CHECK(hzb_slip_eval(&z, 5.0, &d) == 0.0 && d == 0.0, "an empty process must be 0");
+  hzb_slip_free(&p), hzb_slip_free(&q), hzb_slip_free(&r), hzb_slip_free(&j);
 }
 
 /* centroid and RMS width of the power of an envelope line within +-W of f0 */
@@ -88,17 +88,17 @@ static void test_line(void) {
   /* what this realisation of the slip predicts: the instantaneous BPFO is
    * BPFO (1 + u(theta)), u = dpsi/dtheta over the shaft angles of the record (0.1-8.1 s), and
    * the spectrum's power moments are its moments weighted by the square of the Hann window */
-  hzu_slip p;
-  hzu_slip_walk(&p, 0.02, 10, hzu_slip_seed(1, "bearing_test", 0));
+  hzb_slip p;
+  hzb_slip_walk(&p, 0.02, 10, hzb_slip_seed(1, "bearing_test", 0));
   double s0 = 0, s1 = 0, s2 = 0, d;
   int n = 20000;
   for (int i = 0; i < n; i++) {
     double x = (i + 0.5) / n, w = pow(sin(M_PI * x), 4);
-    hzu_slip_eval(&p, 2 * M_PI * 25 * (0.1 + 8.0 * x), &d);
+    hzb_slip_eval(&p, 2 * M_PI * 25 * (0.1 + 8.0 * x), &d);
     s0 += w, s1 += w * d, s2 += w * d * d;
   }
   double mean = s1 / s0, sd = sqrt(s2 / s0 - mean * mean);
-  hzu_slip_free(&p);
+  hzb_slip_free(&p);
   printf(
       "  --  BPFO %.3f Hz: no slip centre %.3f width %.3f Hz; slip 0.02 centre %.3f width %.3f Hz "
       "(%.4f of BPFO); this realisation: mean %+.4f, RMS %.4f\n",

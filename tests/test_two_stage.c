@@ -5,11 +5,8 @@
  * mesh forces unchanged, bearing reactions turned by that angle.  Also the "carried no load"
  * check: a one-sided mesh whose driver turns clockwise reports itself.
  */
-#include "gear_mesh.h"
 #include "internal.h"
 #include "test_util.h"
-
-static void keep(void* user, const char* msg) { snprintf(user, 512, "%s", msg); }
 
 typedef struct stats {
   double f1, f2, w, fx[6], fy[6];
@@ -93,8 +90,10 @@ int main(void) {
     hz_options o;
     hz_options_default(&o, m);
     CHECK(hz_run(m, d, &o, NULL, NULL, &err) == 0, "cw pair: %s", err.msg);
-    char got[512] = "";
-    int n = hz_gear_mesh_check_run(m, d, keep, got);
+    /* the element's after-run hook, as the public API reports it */
+    const hz_warning* w = hz_data_warning(d, HZ_WARN_ELEMENT_RUN);
+    long n = w->count;
+    const char* got = n ? w->msg : "";
     if (k == 0) {
       CHECK(
           n == 1 &&
@@ -102,10 +101,10 @@ int main(void) {
                   got,
                   "cw_pair.lua:13: element 'cw_mesh' (gear_mesh): carried no load during the run: "
                   "does the driver turn the other way?"),
-          "clockwise driver on the ccw faces: want the warning, got %d: \"%s\"", n, got);
+          "clockwise driver on the ccw faces: want the warning, got %ld: \"%s\"", n, got);
       printf("  --  %s\n", got);
     } else {
-      CHECK(n == 0, "clockwise driver, loaded_flank = %s: %d warnings (%s)", flanks[k], n, got);
+      CHECK(n == 0, "clockwise driver, loaded_flank = %s: %ld warnings (%s)", flanks[k], n, got);
     }
     hz_data_free(d);
     hz_model_free(m);

@@ -8,35 +8,47 @@
 #include <math.h>
 #include <string.h>
 
-#include "gear_mesh.h"
 #include "hertz_analysis.h"
-#include "internal.h"
+#include "util.h"
 
-static int carried_mesh(const hz_model* m, int e, hz_gear_info* gi) {
-  if (strcmp(m->elem_type[e]->name, "gear_mesh") != 0) return 0;
-  hz_gear_mesh_info(m->elem_impl[e], gi);
-  return gi->carried;
+/* A gear mesh that turns with a carrier (hze_type.mesh), its members and carrier as global DOF
+ * indices (-1: ground): 1, or 0 for any other element. */
+typedef struct carried {
+  int pinion, gear, carrier, z_pinion, z_gear, internal;
+} carried;
+
+static int global_of(const hz_model* m, int e, int local) {
+  return local >= 0 && local < m->elem_locnum[e] ? m->loc_dof[m->elem_locadr[e] + local] : -1;
+}
+
+static int carried_mesh(const hz_model* m, int e, carried* c) {
+  const hze_type* ty = m->elem_type[e];
+  hze_mesh h;
+  if (!ty->mesh || !ty->mesh(m->elem_impl[e], &h) || h.carrier < 0) return 0;
+  c->pinion = global_of(m, e, h.pinion), c->gear = global_of(m, e, h.gear);
+  c->carrier = global_of(m, e, h.carrier);
+  c->z_pinion = h.z_pinion, c->z_gear = h.z_gear, c->internal = h.internal;
+  return c->carrier >= 0;
 }
 
 int hz_planetary_sets(const hz_model* m, hz_planetary_set* out, int max) {
   int n = 0;
   const double tau = 2.0 * M_PI;
   for (int e = 0; e < m->nelem; e++) {
-    hz_gear_info gi;
-    if (!carried_mesh(m, e, &gi)) continue;
-    int carrier = m->loc_dof[m->elem_locadr[e] + 6], first = 1;
+    carried ce;
+    if (!carried_mesh(m, e, &ce)) continue;
+    int carrier = ce.carrier, first = 1;
     for (int k = 0; k < e && first; k++) { /* each carrier once */
-      hz_gear_info gk;
-      if (carried_mesh(m, k, &gk) && m->loc_dof[m->elem_locadr[k] + 6] == carrier) first = 0;
+      carried ck;
+      if (carried_mesh(m, k, &ck) && ck.carrier == carrier) first = 0;
     }
     if (!first) continue;
     int sun = -1, ring = -1, zs = 0, zr = 0, nsun = 0, nring = 0, planet = -1;
     for (int k = e; k < m->nelem; k++) {
-      hz_gear_info gk;
-      const int* lk = m->loc_dof + m->elem_locadr[k];
-      if (!carried_mesh(m, k, &gk) || lk[6] != carrier) continue;
-      if (gk.internal) ring = lk[5], zr = gk.z_gear, nring++, planet = lk[2];
-      else sun = lk[2], zs = gk.z_pinion, nsun++, planet = lk[5];
+      carried ck;
+      if (!carried_mesh(m, k, &ck) || ck.carrier != carrier) continue;
+      if (ck.internal) ring = ck.gear, zr = ck.z_gear, nring++, planet = ck.pinion;
+      else sun = ck.pinion, zs = ck.z_pinion, nsun++, planet = ck.gear;
     }
     if (n < max) {
       hz_planetary_set* p = &out[n];

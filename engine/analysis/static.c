@@ -23,7 +23,6 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-#include "gear_mesh.h"
 #include "linear_internal.h"
 #include "sundials_compat.h"
 
@@ -75,18 +74,17 @@ static int ends_with(const char* s, const char* suffix) {
   return n >= k && strcmp(s + n - k, suffix) == 0;
 }
 
-/* An angle that carries bodies round: the carrier of a carried gear mesh (its local DOF 6), or
- * the rotation that turns a pin's point (the one angle a pin binds). */
+/* An angle that carries bodies round: the carrier of a carried gear mesh (hze_type.mesh), or
+ * an angle bound by an element that carries its points round it (HZE_TYPE_CARRIES: a pin). */
 static int is_carrier(const hz_model* m, int c) {
   for (int e = 0; e < m->nelem; e++) {
-    const char* ty = m->elem_type[e]->name;
+    const hze_type* ty = m->elem_type[e];
     const int* loc = m->loc_dof + m->elem_locadr[e];
     int nl = m->elem_locnum[e];
-    if (strcmp(ty, "gear_mesh") == 0) {
-      hz_gear_info gi;
-      hz_gear_mesh_info(m->elem_impl[e], &gi);
-      if (gi.carried && nl > 6 && loc[6] == c) return 1;
-    } else if (strcmp(ty, "pin") == 0) {
+    hze_mesh h;
+    if (ty->mesh && ty->mesh(m->elem_impl[e], &h)) {
+      if (h.carrier >= 0 && h.carrier < nl && loc[h.carrier] == c) return 1;
+    } else if (ty->flags & HZE_TYPE_CARRIES) {
       for (int a = 0; a < nl; a++)
         if (loc[a] == c) return 1;
     }

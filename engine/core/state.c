@@ -20,6 +20,12 @@ double hz_atol_scale(hz_state_kind kind) {
   return (kind >= 0 && kind < HZ_NKIND) ? scale[kind] : 1.0;
 }
 
+double hze_atol_scale(hze_dof_kind kind, int velocity) {
+  int ang = kind == HZE_ANGLE;
+  return hz_atol_scale(velocity ? (ang ? HZ_KIND_ANGULAR_VELOCITY : HZ_KIND_VELOCITY)
+                                : (ang ? HZ_KIND_ANGLE : HZ_KIND_DISPLACEMENT));
+}
+
 hz_state_kind hz_state_kind_of(const hz_model* m, int i) {
   int nd = m->ndof;
   if (i >= m->lamadr) return HZ_KIND_MULTIPLIER;

@@ -18,7 +18,7 @@
 
 #include "dataset_impl.h"
 #include "hertz_io.h"
-#include "internal.h"
+#include "util.h"
 
 /* ---- text buffers --------------------------------------------------------------------------- */
 

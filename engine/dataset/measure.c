@@ -9,7 +9,7 @@
 #include "hertz_analysis.h"
 #include "hertz_measure.h"
 #include "hertz_sweep.h"
-#include "internal.h"
+#include "util.h"
 
 void hz_measure_init(hz_measure* m) {
   memset(m, 0, sizeof *m);

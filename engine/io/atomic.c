@@ -11,7 +11,7 @@
 #include <unistd.h>
 
 #include "hertz_io.h"
-#include "internal.h"
+#include "util.h"
 
 char* hz_temp_name(const char* path) { return hzu_printf("%s.tmp-%ld", path, (long)getpid()); }
 

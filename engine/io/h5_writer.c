@@ -12,7 +12,7 @@
 #include <hdf5.h>
 
 #include "hertz_io.h"
-#include "internal.h"
+#include "util.h"
 
 static pthread_mutex_t h5_lock = PTHREAD_MUTEX_INITIALIZER;
 

@@ -12,7 +12,7 @@
 #include <unistd.h>
 
 #include "hertz_io.h"
-#include "internal.h"
+#include "util.h"
 
 struct hz_writer {
   FILE* f;

@@ -12,7 +12,7 @@
 #include <sys/stat.h>
 
 #include "hertz_io.h"
-#include "internal.h"
+#include "util.h"
 
 void hz_run_file_free(hz_run_file* rf) {
   for (int c = 0; rf->col && c < rf->ncol; c++) free(rf->col[c]);

@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "internal.h"
+#include "util.h"
 #include "yaml_doc.h"
 
 yaml_node_t* hz_yaml_get(yaml_document_t* doc, yaml_node_t* map, const char* key) {
