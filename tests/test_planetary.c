@@ -32,7 +32,44 @@ static double mean(const hzt_series* s, int c) {
   return m;
 }
 
+/* The planetary frequencies come from what each mesh publishes (hze_type.mesh), never from an
+ * element's name: the gear meshes under another type name give the same sets, numbers and all;
+ * without the hook there is no set. */
+static void sets_by_hook(void) {
+  hz_model* m = hzt_model("models/planetary.lua", NULL, 0);
+  hz_planetary_set ref[2], got[2];
+  int n = hz_planetary_sets(m, ref, 2);
+  CHECK(n == 1 && ref[0].planets == 3 && fabs(ref[0].mesh_hz - 494.792) < 1e-3,
+        "planetary.lua: %d sets, %d planets, mesh %.3f Hz; want 1, 3, 494.792", n,
+        n ? ref[0].planets : 0, n ? ref[0].mesh_hz : 0.0);
+  const hze_type* gear = hz_find_type("gear_mesh");
+  hze_type renamed = *gear, hookless = *gear;
+  renamed.name = "some_mesh";
+  hookless.mesh = NULL;
+  const hze_type* saved[64];
+  CHECK(m->nelem <= 64, "planetary.lua: %d elements, the test keeps 64", m->nelem);
+  for (int pass = 0; pass < 2 && m->nelem <= 64; pass++) {
+    for (int e = 0; e < m->nelem; e++) {
+      saved[e] = m->elem_type[e];
+      if (m->elem_type[e] == gear) m->elem_type[e] = pass ? &hookless : &renamed;
+    }
+    int k = hz_planetary_sets(m, got, 2);
+    if (pass == 0)
+      CHECK(k == 1 && strcmp(got[0].carrier, ref[0].carrier) == 0 &&
+                got[0].planets == ref[0].planets && got[0].mesh_hz == ref[0].mesh_hz &&
+                got[0].sun_hz == ref[0].sun_hz && got[0].ring_hz == ref[0].ring_hz &&
+                got[0].planet_hz == ref[0].planet_hz && got[0].carrier_hz == ref[0].carrier_hz,
+            "meshes renamed 'some_mesh': %d sets (mesh %.3f Hz), want the same as gear_mesh's", k,
+            k ? got[0].mesh_hz : 0.0);
+    else
+      CHECK(k == 0, "meshes without the mesh hook: %d planetary sets, want 0", k);
+    for (int e = 0; e < m->nelem; e++) m->elem_type[e] = saved[e];
+  }
+  hz_model_free(m);
+}
+
 int main(void) {
+  sets_by_hook();
   const double fs_sun = 25.0, fc = fs_sun * ZS / (ZS + ZR), fm = ZR * fc, fsf = N * (fs_sun - fc);
   const double T_c = 100, T_s = T_c * ZS / (ZS + ZR),
                rbs = 0.5 * 1.5e-3 * ZS * cos(20 * M_PI / 180);
