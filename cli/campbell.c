@@ -304,7 +304,7 @@ int hz_cmd_campbell(int argc, char** argv) {
     hz_modes_result r;
     memset(&r, 0, sizeof r);
     hz_point_options po = mo.point;
-    rc = y ? hz_cli_operating_point("campbell", &cm, -1, &po, y, NULL, &err) : 4;
+    rc = y ? hz_cli_operating_point(&cm, -1, &po, y, NULL, &err) : 4;
     if (!rc) rc = hz_modes(m, cm.data, y, &mo, &r, &err);
     if (rc) {
       if (err.code) fprintf(stderr, "hertz: warning: campbell: at %s = %s: %s\n", param, value, err.msg);

@@ -92,7 +92,8 @@ int hz_cmd_check(int argc, char** argv) {
     hz_options_default(&o, m);
     /* the run ends at settle + t_end: settle to `at`, then one sample 1 us later */
     o.settle = at, o.fs = 1e6, o.t_end = 1.0 / o.fs;
-    if (m->ncon) o.solver = HZ_IDA;
+    /* constraints: the table's first integrator that handles them (with none, hz_run says so) */
+    if (m->ncon) (void)hz_solver_with(HZ_SOLVER_CONSTRAINTS, &o.solver);
     if (hz_run(m, cm.data, &o, NULL, NULL, &err)) {
       free(y);
       rc = hz_cli_fail(&err);

@@ -1,7 +1,8 @@
 /*
  * freqs.c — `hertz freqs`: the characteristic frequencies of every element that reports
  * them (bearings: fr, FTF, BPFO, BPFI, BSF, 2BSF; meshes: GMF and shaft frequencies) at the
- * model's operating speed, i.e. its initial velocities — a table like the seed's Table 4.
+ * model's operating speed, i.e. its initial velocities — a table like Table 4 of the reference
+ * paper (Zeng et al. 2025).
  */
 #include <math.h>
 #include <stdio.h>

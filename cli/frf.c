@@ -106,7 +106,7 @@ int hz_cmd_frf(int argc, char** argv) {
   for (int k = 0; k < np; k++)
     f[k] = log_freq ? lo * pow(hi / lo, (double)k / (np - 1)) : lo + (hi - lo) * k / (np - 1);
   f[np - 1] = hi;
-  rc = hz_cli_operating_point("frf", &cm, at, &mo.point, y, NULL, &err);
+  rc = hz_cli_operating_point(&cm, at, &mo.point, y, NULL, &err);
   if (!rc) rc = hz_linearize(m, cm.data, y, &mo.point, &lin, &err);
   if (!rc) rc = hz_frf(m, &lin, din, dout, f, np, re, im, &err);
   /* the natural frequencies only mark the figure: a model too big for the eigen-solve still

@@ -19,8 +19,8 @@ int hz_cli_point_flag(const char* cmd, int argc, char** argv, int* i, hz_point_o
 int hz_cli_dof(const hz_model* m, const char* cmd, const char* name);
 /* The operating point the analyses start from: `at` < 0 the static equilibrium (o as given),
  * else the state a run reaches at time `at` (o switched to frozen at that state).  y: nstate. */
-int hz_cli_operating_point(const char* cmd, hz_cli_model* cm, double at, hz_point_options* o,
-                           double* y, hz_static_report* rep, hz_error* err);
+int hz_cli_operating_point(hz_cli_model* cm, double at, hz_point_options* o, double* y,
+                           hz_static_report* rep, hz_error* err);
 void hz_cli_json_string(FILE* f, const char* s);
 /* "png" or "svg" from a figure name, or NULL with a message. */
 const char* hz_cli_figure_kind(const char* cmd, const char* out);

@@ -83,7 +83,7 @@ int hz_cmd_modes(int argc, char** argv) {
   if (!y) return hz_cli_unload(&cm), fputs("hertz: error: out of memory\n", stderr), 4;
   hz_modes_result r;
   memset(&r, 0, sizeof r);
-  rc = hz_cli_operating_point("modes", &cm, at, &mo.point, y, NULL, &err);
+  rc = hz_cli_operating_point(&cm, at, &mo.point, y, NULL, &err);
   if (!rc) rc = hz_modes(m, cm.data, y, &mo, &r, &err);
   free(y);
   if (rc) return rc = hz_cli_fail(&err), hz_cli_unload(&cm), rc;

@@ -16,7 +16,7 @@
 
 static const char* RUN_HELP =
     "usage: hertz run MODEL.lua [--set NAME=VALUE]... [--t-end S] [--settle S] [--fs HZ]\n"
-    "                 [--out FILE.csv|FILE.npy] [--solver cvode|ida|erk] [--linsol klu|dense|klu-full|lapack]\n"
+    "                 [--out FILE.csv|FILE.npy] [--solver NAME] [--linsol klu|dense|klu-full|lapack]\n"
     "                 [--rtol R] [--atol KIND=A]... [--max-steps N] [--fd-jacobian] [--quiet]\n"
     "                 [--step-log STEPS.csv] [--start initial|static] [--noise-rms A] [--seed S]\n"
     "                 [--adc-bits B --adc-range R] [--noise-channel NAME]\n"
@@ -27,6 +27,7 @@ static const char* RUN_HELP =
     "Defaults: t-end, settle and fs from the model's simulation{}, else 1 s, 0 s, 10 kHz;\n"
     "--out <model>.csv; cvode + klu; rtol 1e-6.  KIND is displacement, angle, velocity or\n"
     "angular_velocity; the default atol is rtol times 1e-6 m, 1e-3 rad, 1e-3 m/s, 0.1 rad/s.\n"
+    "--solver NAME: an integrator of the engine's table (listed below; default cvode).\n"
     "--fd-jacobian (with --linsol dense) lets SUNDIALS difference the Jacobian, for comparison.\n"
     "--solver erk: explicit Runge-Kutta (ARKODE, Verner 8(7)), no Jacobian; for benchmarks.\n"
     "--step-log writes every accepted step (t, h, order, error-test failures so far) to a CSV\n"
@@ -188,7 +189,8 @@ int hz_cmd_run(int argc, char** argv) {
   for (int i = 2; i < argc; i++) {
     const char* a = argv[i];
     if (!*a) continue;
-    if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) return fputs(RUN_HELP, stdout), 0;
+    if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0)
+      return printf("%sintegrators: %s\n", RUN_HELP, hz_solver_names()), 0;
     int r = hz_cli_model_flag(&cm, "run", argc, argv, &i);
     if (r < 0) return 1;
     if (r) continue;

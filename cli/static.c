@@ -38,8 +38,8 @@ int hz_cli_dof(const hz_model* m, const char* cmd, const char* name) {
   return -1;
 }
 
-int hz_cli_operating_point(const char* cmd, hz_cli_model* cm, double at, hz_point_options* o,
-                           double* y, hz_static_report* rep, hz_error* err) {
+int hz_cli_operating_point(hz_cli_model* cm, double at, hz_point_options* o, double* y,
+                           hz_static_report* rep, hz_error* err) {
   const hz_model* m = cm->model;
   if (at < 0) {
     hz_static_options so;
@@ -50,14 +50,15 @@ int hz_cli_operating_point(const char* cmd, hz_cli_model* cm, double at, hz_poin
   hz_options ro;
   hz_options_default(&ro, m);
   ro.settle = at, ro.fs = 1e6, ro.t_end = 1.0 / ro.fs;
-  if (m->ncon) ro.solver = HZ_IDA;
+  /* a model with constraints needs an integrator that handles them: the table's first (with
+   * none, hz_run says so) */
+  if (m->ncon) (void)hz_solver_with(HZ_SOLVER_CONSTRAINTS, &ro.solver);
   int rc = hz_run(m, cm->data, &ro, NULL, NULL, err);
   if (rc) return rc;
   memcpy(y, hz_data_state(cm->data), (size_t)m->nstate * sizeof *y);
   o->frozen = 1;
   o->angle = 0;
   o->t = ro.settle + ro.t_end;
-  (void)cmd;
   return 0;
 }
 

@@ -184,6 +184,12 @@ int hz_solver_count(void);
 /* "cvode", "ida", "erk", ...; NULL for an index outside the table */
 const char* hz_solver_name(hz_solver s);
 unsigned hz_solver_flags(hz_solver s);
+/* "CVODE", "IDA", "ARKODE (ERK)", ...: the method, as messages and the sidecar name it; NULL for
+ * an index outside the table */
+const char* hz_solver_label(hz_solver s);
+/* The first integrator of the table whose flags include all of `flags` (e.g.
+ * HZ_SOLVER_CONSTRAINTS): 0 and *out set, or -1 when none has them */
+int hz_solver_with(unsigned flags, hz_solver* out);
 /* 0 and *out set, or -1 for a word that names no integrator */
 int hz_solver_from_name(const char* name, hz_solver* out);
 /* "cvode, ida or erk": every name, for messages */
@@ -299,8 +305,10 @@ void hz_spec_free(hz_spec* spec);
 /* ---- building a model in C, without Lua (engine/core/spec_build.c) ------------------------------
  * The spec a model file builds, with the same checks as the Lua constructors: the type must exist,
  * every parameter be the type's, of its kind and in its range; required parameters are checked
- * by hz_compile.  Each call returns 0 (hz_spec_element: the element's index) or an error status
- * (-1) with err naming the element, its type and the parameter.
+ * by hz_compile.  Each call returns 0 or, on failure, a status as every hz_ call does
+ * (HZ_ERR_INPUT, HZ_ERR_MEMORY; the same as err->code) with err naming the element, its type and
+ * the parameter; hz_spec_element returns the element's index, or -1 on failure (err->code holds the
+ * status).
  *
  *   hz_spec* s = hz_spec_create("two_mass", &err);
  *   int m1 = hz_spec_element(s, "body", "m1", &err);

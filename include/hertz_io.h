@@ -124,8 +124,6 @@ int hz_write_file_atomic(const char* path, const char* data, size_t n, hz_error*
 /* "<path>.tmp-<pid>", malloc'ed: the temporary name the writers above and hz_writer use. */
 char* hz_temp_name(const char* path);
 
-/* The same as hz_linsol_from_name (hertz.h), kept for existing callers. */
-int hz_linsol_parse(const char* name, hz_linsol* out);
 const char* hz_kind_name(hz_state_kind k);
 
 #ifdef __cplusplus

@@ -3,7 +3,7 @@
  *
  *   model: models/gearbox_24dof.lua
  *   set: {load_Nm: 20}                       # fixed overrides
- *   sim: {settle: 0.2, duration: 1.0, fs: 20000, channels: [sensor]}
+ *   sim: {settle: 0.2, t_end: 1.0, fs: 20000, channels: [sensor]}
  *   axes:                                    # full factorial, first axis slowest
  *     defect: [none, outer, inner]
  *     defect_width_mm: {range: [0.2, 1.0, 0.4]}
@@ -46,7 +46,7 @@ typedef struct hz_sweep {
   hz_sweep_axis* axis;
   long ncase;
   /* sim */
-  double settle, duration, fs, rtol; /* <= 0: the model's defaults */
+  double settle, duration, fs, rtol; /* <= 0: the model's defaults; duration: sim.t_end */
   int solver, linsol;                /* -1: default */
   int nchan;
   char** chan;                       /* channels to store (0: all the model's) */

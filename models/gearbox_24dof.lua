@@ -55,7 +55,7 @@ local sensor   = param{name = "sensor", default = "1y", choices = {"1x", "1y", "
 local btype    = param{name = "bearing_type", default = "ball", choices = {"ball", "roller"},
                        doc = "ball: 6304/6207 (the paper's); roller: NU304/NU207 of the same envelopes"}
 
--- reference parameter set, physics.md 5 (* = chosen, the seed gives none)
+-- reference parameter set, physics.md 5 (* = chosen, the reference paper (Zeng et al. 2025) gives none)
 local E, nu         = param{name = "E", default = 206e9, unit = "Pa"}, param{name = "nu", default = 0.3}
 local clearance     = param{name = "clearance_um", default = 10, unit = "um", min = 0, doc = "bearing diametral clearance*"}
 local zeta_b        = param{name = "bearing_zeta", default = 0.05, min = 0, doc = "ball contact damping ratio at 5 um*"}

@@ -13,7 +13,6 @@ HERTZ_BUILD_DIR=<dir> reuses an existing CMake build folder of the repository in
 import os
 import re
 import shlex
-import shutil
 import subprocess
 import sys
 
@@ -32,21 +31,6 @@ def _version():
 def _run(cmd, **kw):
     print("hertz setup:", " ".join(shlex.quote(c) for c in cmd), flush=True)
     subprocess.check_call(cmd, **kw)
-
-
-def _has_symbol(lib, name):
-    """True when the static library defines `name` (nm from binutils)."""
-    nm = shutil.which("nm")
-    if nm:
-        out = subprocess.run([nm, "-g", "--defined-only", lib], capture_output=True, text=True).stdout
-        return any(line.split()[-1:] == [name] for line in out.splitlines())
-    # no nm: look for the definition in the engine sources
-    pat = re.compile(r"^\w[\w\s\*]*\b" + re.escape(name) + r"\s*\([^;]*$", re.M)
-    for d, _, files in os.walk(os.path.join(ROOT, "engine")):
-        for f in files:
-            if f.endswith(".c") and pat.search(open(os.path.join(d, f), errors="replace").read()):
-                return True
-    return False
 
 
 def _pc_field(pc, field):
@@ -80,15 +64,12 @@ class BuildHertz(build_ext):
                 and a != "-lhertz"]
         requires = _pc_field(pc, "Requires").split()
         flags = subprocess.check_output(["pkg-config", "--cflags", "--libs"] + requires, text=True)
-        has_dataset = _has_symbol(lib, "hz_dataset_run")
-        print("hertz setup: dataset engine (hz_dataset_run): %s" % ("yes" if has_dataset else "no"))
         import numpy
 
         for ext in self.extensions:
             ext.include_dirs += [os.path.join(ROOT, "include"), numpy.get_include()]
             ext.extra_objects = [lib]
             ext.extra_link_args = libs + shlex.split(flags)
-            ext.define_macros.append(("HZ_HAS_DATASET", "1" if has_dataset else "0"))
             ext.depends = [lib] + [os.path.join(ROOT, "include", h)
                                    for h in os.listdir(os.path.join(ROOT, "include"))]
         super().build_extensions()

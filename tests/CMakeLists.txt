@@ -87,6 +87,7 @@ add_test(NAME linear_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/linear_cli_tes
 add_test(NAME cli_args COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_args_test.sh $<TARGET_FILE:hertz> ${PROJECT_SOURCE_DIR})
 hertz_test(test_tables)
 hertz_test(test_spec_build)
+hertz_test(test_api_check)
 # the figures' gnuplot path: the escaper, file names, the launcher and the script writers
 hertz_test(test_gnuplot)
 target_sources(test_gnuplot PRIVATE ${PROJECT_SOURCE_DIR}/cli/gnuplot.c ${PROJECT_SOURCE_DIR}/cli/figures.c)

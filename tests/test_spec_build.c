@@ -151,7 +151,42 @@ static void records(void) {
   hz_spec_free(s);
 }
 
+/* One return convention (hertz.h): every setter returns the status it put in err->code, as every
+ * hz_ call does; hz_spec_element returns the index, or -1 with the status in err->code. */
+static void statuses(void) {
+  hz_error err = {0};
+  hz_spec* s = hz_spec_create("codes", &err);
+  int e = hz_spec_element(s, "spring", "k1", &err);
+  CHECK(e == 0, "a spring: %d (%s)", e, err.msg);
+  const double v[2] = {1, 2};
+  const char* names2[] = {"x", "y"};
+  int rc[8];
+  const char* what[8] = {"set_number (unknown)", "set_number (range)", "set_string (kind)",
+                         "set_numbers (kind)",   "set_strings (kind)", "channel (dof)",
+                         "initial (no dof)",     "simulation (t_end)"};
+  hz_error errs[8] = {{0}};
+  rc[0] = hz_spec_set_number(s, e, "stiffnes", 1.0, &errs[0]);
+  rc[1] = hz_spec_set_number(s, e, "k", -1.0, &errs[1]);
+  rc[2] = hz_spec_set_string(s, e, "k", "m1.x", &errs[2]);
+  rc[3] = hz_spec_set_numbers(s, e, "k", v, 2, &errs[3]);
+  rc[4] = hz_spec_set_strings(s, e, "k", names2, 2, &errs[4]);
+  rc[5] = hz_spec_channel(s, "x", NULL, "displacement", &errs[5]);
+  rc[6] = hz_spec_initial(s, NULL, 0.0, 0.0, &errs[6]);
+  rc[7] = hz_spec_simulation(s, 0.0, 0.0, 1000.0, &errs[7]);
+  for (int i = 0; i < 8; i++)
+    CHECK(rc[i] == HZ_ERR_INPUT && errs[i].code == HZ_ERR_INPUT, "%s: rc %d, err.code %d (%s)",
+          what[i], rc[i], (int)errs[i].code, errs[i].msg);
+  err = (hz_error){0};
+  int dup = hz_spec_element(s, "spring", "k1", &err);
+  CHECK(dup == -1 && err.code == HZ_ERR_INPUT, "a taken name: %d, err.code %d", dup, (int)err.code);
+  err = (hz_error){0};
+  CHECK(hz_spec_set_number(s, e, "k", 5e3, &err) == 0 && err.code == HZ_OK, "a good value: %s",
+        err.msg);
+  hz_spec_free(s);
+}
+
 int main(void) {
+  statuses();
   same_as_lua();
   errors();
   records();

@@ -5,8 +5,8 @@ Same equations as models/gearbox_24dof.lua (physics.md 1-5): NumPy-vectorised ri
 (the nine balls of each bearing in one array operation), the mesh stiffness table from
 `hertz tvms` (interpolated linearly: np.interp), the bearings' contact stiffness and damping from a
 hertz sidecar, so both programs integrate the same physics.  Solved with
-solve_ivp(method="BDF") — SciPy's counterpart of the seed's ode15s — given the Jacobian's sparsity
-(it differences the Jacobian with column grouping), and with LSODA.
+solve_ivp(method="BDF") — SciPy's counterpart of ode15s in the reference paper (Zeng et al. 2025) —
+given the Jacobian's sparsity (it differences the Jacobian with column grouping), and with LSODA.
 
   scipy_gearbox.py --hertz build/hertz --t-end 0.02 --rtol 1e-6 --method BDF --defect outer --json out.json
 """

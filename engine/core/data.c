@@ -11,9 +11,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "api_check.h"
 #include "internal.h"
 
 hz_data* hz_data_new(const hz_model* m, hz_error* err) {
+  hz_api_check(m != NULL, "a compiled model (hz_compile)");
   hz_data* d = calloc(1, sizeof *d);
   if (!d) {
     hzu_error(err, HZ_ERR_MEMORY, "out of memory");
@@ -66,11 +68,21 @@ void hz_data_free(hz_data* d) {
   free(d);
 }
 
-const hz_stats* hz_data_stats(const hz_data* d) { return &d->stats; }
-const double* hz_data_mean_velocity(const hz_data* d) { return d->vmean; }
-const double* hz_data_state(const hz_data* d) { return d->y; }
+const hz_stats* hz_data_stats(const hz_data* d) {
+  hz_api_check(d != NULL, "a data (hz_data_new)");
+  return &d->stats;
+}
+const double* hz_data_mean_velocity(const hz_data* d) {
+  hz_api_check(d != NULL, "a data (hz_data_new)");
+  return d->vmean;
+}
+const double* hz_data_state(const hz_data* d) {
+  hz_api_check(d != NULL, "a data (hz_data_new)");
+  return d->y;
+}
 
 void hz_initial_state(const hz_model* m, double* y) {
+  hz_api_check(m && y, "a model and a state of m->nstate values");
   memcpy(y, m->q0, (size_t)m->ndof * sizeof *y);
   memcpy(y + m->ndof, m->v0, (size_t)m->ndof * sizeof *y);
   for (int k = 0; k < m->nzstate; k++) y[m->zadr + k] = m->z0[k];
@@ -294,6 +306,8 @@ int hz_residual_jacobian(const hz_model* m, hz_data* d, double t, const double* 
 }
 
 double hz_energy(const hz_model* m, hz_data* d, double t, const double* y) {
+  hz_api_check(m && d && d->m == m, "a model and a data made for it (hz_data_new(m))");
+  hz_api_check(y != NULL, "a state of m->nstate values");
   double e = 0.0;
   for (int j = 0; j < m->ndof; j++) e += 0.5 * m->dof_mass[j] * y[m->ndof + j] * y[m->ndof + j];
   for (int i = 0; i < m->nelem; i++) {
@@ -306,6 +320,8 @@ double hz_energy(const hz_model* m, hz_data* d, double t, const double* y) {
 }
 
 int hz_channels(const hz_model* m, hz_data* d, double t, const double* y, double* out) {
+  hz_api_check(m && d && d->m == m, "a model and a data made for it (hz_data_new(m))");
+  hz_api_check(y && out, "a state of m->nstate values and room for m->nchan channels");
   int nd = m->ndof, need_acc = 0, need_out = 0;
   for (int k = 0; k < m->nchan; k++) {
     need_acc |= m->chan_kind[k] == HZ_CHAN_ACC;
@@ -420,6 +436,7 @@ void hze_meta_text(hze_meta* mt, const char* key, const char* value) {
 }
 
 void hz_model_metadata(const hz_model* m, const double* mean_v, hz_meta_fn fn, void* user) {
+  hz_api_check(m && fn, "a model and a callback");
   double* lq = calloc((size_t)(m->maxlocal ? m->maxlocal : 1), sizeof *lq);
   double* lv = calloc((size_t)(m->maxlocal ? m->maxlocal : 1), sizeof *lv);
   if (!lq || !lv) goto done;

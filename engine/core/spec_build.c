@@ -189,7 +189,7 @@ int hz_spec_set_strings(hz_spec* s, int elem, const char* param, const char* con
 
 /* a channel's name: a name, and not the time column's */
 static int bad_channel_name(const char* name, hz_error* err) {
-  if (bad_name("channel name", name, HZ_NAME_FULL, err)) return 1;
+  if (bad_name("channel name", name, HZ_NAME_FULL, err)) return HZ_ERR_INPUT;
   if (hz_spec_reserved_channel(name))
     return hzu_error(err, HZ_ERR_INPUT, "channel name '%s' is reserved for the time column of the "
                      "data files: name the channel differently", name), 1;

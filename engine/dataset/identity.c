@@ -239,6 +239,8 @@ int hzd_identity_build(hz_dataset* ds, const hz_spec* spec, hz_error* err) {
     bad |= !key || add(ds, cap, key, &v);
     free(key);
   }
+  /* sim.t_end and its older spelling sim.duration are one field; the key keeps the older name so
+   * that folders written before stay resumable */
   const char* nk[4] = {"sim.settle", "sim.duration", "sim.fs", "sim.rtol"};
   const double nv[4] = {sw->settle, sw->duration, sw->fs, sw->rtol};
   for (int i = 0; i < 4; i++) {

@@ -224,12 +224,19 @@ static int parse_root(parse* p, yaml_node_t* root, hz_sweep* s) {
   }
   n = hz_yaml_get(&p->doc, root, "sim");
   if (n) {
-    static const char* sk[] = {"settle", "duration", "fs", "channels", "rtol", "solver", "linsol", NULL};
+    static const char* sk[] = {"settle", "t_end",  "duration", "fs", "channels",
+                               "rtol",   "solver", "linsol",   NULL};
     if (check_keys(p, n, "sim", sk)) return 1;
-    const char* nk[4] = {"settle", "duration", "fs", "rtol"};
+    /* the recorded time is t_end, as in every other interface; `duration`, its older name in
+     * sweep files, is the same setting (the same field, so the same sweep identity) */
+    const char* nk[4] = {"settle", "t_end", "fs", "rtol"};
     double* dst[4] = {&s->settle, &s->duration, &s->fs, &s->rtol};
+    yaml_node_t* old = hz_yaml_get(&p->doc, n, "duration");
+    if (old && hz_yaml_get(&p->doc, n, "t_end"))
+      return fail_at(p, old, "sim: t_end and duration are the same setting; give one of them");
     for (int i = 0; i < 4; i++) {
       yaml_node_t* v = hz_yaml_get(&p->doc, n, nk[i]);
+      if (!v && i == 1 && old) v = old, nk[i] = "duration";
       if (!v) continue;
       if (number(p, v, nk[i], dst[i])) return 1;
       if (*dst[i] < 0 || (i > 0 && *dst[i] == 0)) return fail_at(p, v, "sim.%s must be > 0", nk[i]);

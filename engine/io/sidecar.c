@@ -223,7 +223,7 @@ int hz_write_sidecar(const char* path, const char* data_file, hz_format fmt, con
   str(&y, "solver");
   map_begin(&y, 0);
   kv_str(&y, "integrator", hz_solver_name(o->solver));
-  kv_str(&y, "method", o->solver == HZ_ERK ? "erk-verner-8" : "bdf");
+  kv_str(&y, "method", hz_solver_label(o->solver));
   kv_str(&y, "linear_solver",
          (hz_solver_flags(o->solver) & HZ_SOLVER_LINSOL) ? hz_linsol_name(o->linsol) : "none");
   kv_str(&y, "jacobian", o->fd_jacobian && o->linsol == HZ_DENSE ? "finite-difference" : "analytic");

@@ -33,6 +33,17 @@ const char* hz_solver_name(hz_solver s) {
   return in ? in->name : NULL;
 }
 
+const char* hz_solver_label(hz_solver s) {
+  const hz_integrator* in = hz_integrator_of(s);
+  return in ? in->label : NULL;
+}
+
+int hz_solver_with(unsigned flags, hz_solver* out) {
+  for (int i = 0; i < NTABLE; i++)
+    if ((table[i]->flags & flags) == flags) return *out = (hz_solver)i, 0;
+  return -1;
+}
+
 unsigned hz_solver_flags(hz_solver s) {
   const hz_integrator* in = hz_integrator_of(s);
   return in ? in->flags : 0u;
@@ -53,8 +64,6 @@ int hz_linsol_from_name(const char* name, hz_linsol* out) {
     if (strcmp(name, linsol_names[i]) == 0) return *out = (hz_linsol)i, 0;
   return -1;
 }
-
-int hz_linsol_parse(const char* name, hz_linsol* out) { return hz_linsol_from_name(name, out); }
 
 /* "a, b or c" from a list of names, built once */
 static char solver_list[256], linsol_list[128];

@@ -13,12 +13,14 @@
 #include <string.h>
 
 #include "hertz_linear.h"
+#include "api_check.h"
 #include "internal.h"
 
 /* re-initialisations at one failure (hz_options.restarts), and in one run */
 enum { HZ_RESTARTS = 3, HZ_MAX_RECOVERIES = 200 };
 
 void hz_options_default(hz_options* o, const hz_model* m) {
+  hz_api_check(o != NULL, "options to fill");
   memset(o, 0, sizeof *o);
   o->solver = HZ_CVODE;
   o->linsol = HZ_KLU;
@@ -276,6 +278,7 @@ static int integrate(const hz_model* m, hz_data* d, const hz_options* o, const c
  * work a run asks for is bounded by an estimate of the memory its output takes
  * (HERTZ_MAX_OUTPUT_MB) before anything is allocated or written. */
 int hz_options_check(const hz_model* m, const hz_options* o, hz_error* err) {
+  hz_api_check(o != NULL, "options (hz_options_default)");
   const hz_integrator* in = hz_integrator_of(o->solver);
   if (!in)
     return hzu_error(err, HZ_ERR_INPUT, "no integrator %d (there are: %s)", (int)o->solver,
@@ -337,6 +340,8 @@ static void after_run(const hz_model* m, hz_data* d, double t) {
 
 int hz_run(const hz_model* m, hz_data* d, const hz_options* o, hz_sample_fn fn, void* user,
            hz_error* err) {
+  hz_api_check(m && d && d->m == m, "a model and a data made for it (hz_data_new(m))");
+  hz_api_check(o != NULL, "options (hz_options_default)");
   if (hz_options_check(m, o, err)) return HZ_ERR_INPUT;
   const hz_integrator* in = hz_integrator_of(o->solver);
   if (m->ncon && !(in->flags & HZ_SOLVER_CONSTRAINTS)) {

@@ -1,5 +1,5 @@
 -- A spur gear pair on flexible supports, driven by a motor through a shaft, braked by a load:
--- the seed's gear pair (Zeng et al. 2025, Table 1; physics.md section 5).
+-- the reference paper's gear pair (Zeng et al. 2025, Table 1; physics.md section 5).
 --
 --   motor --Kf1-- pinion ==mesh== gear --Kf2-- load
 --   pinion and gear each on springs (Ks, Cs) to ground in x and y.
@@ -45,7 +45,7 @@ gear_mesh{name = "mesh", pinion = pinion, gear = gear, module = m, z_pinion = z1
           pressure_angle = a0, width = mm(25), bore_pinion = mm(10), bore_gear = mm(17.5),
           damping_ratio = zeta, spalls = spalls,
           backlash = backlash >= 0 and um(backlash) or nil,
-          loaded_flank = backlash < 0 and "ccw" or nil} -- without backlash: the seed's one-sided contact
+          loaded_flank = backlash < 0 and "ccw" or nil} -- without backlash: the reference paper's one-sided contact
 
 -- start at speed, at the static equilibrium about it (shaft twists, mesh and support
 -- deflections: `hertz static`)

@@ -5,16 +5,16 @@
 --                                       shaft = shaft.theta, clearance = um(10)}))
 --
 -- Add your own with bearings.define{name=..., n_balls=..., ball_diameter=..., pitch_diameter=...}.
--- Groove factors default to 0.52 (physics.md 3.1; the seed gives none).
+-- Groove factors default to 0.52 (physics.md 3.1; the reference paper (Zeng et al. 2025) gives none).
 -- Every preset says where its internal geometry comes from (`source`, bearings.source(name)):
 -- catalogues publish the envelope and the load ratings, not the rolling-element set.
 local M = {}
 
 local presets = {
-  -- the seed's pinion-shaft bearings (Zeng et al. 2025, Table 2)
+  -- the reference paper's pinion-shaft bearings (Zeng et al. 2025, Table 2)
   ["6304"] = {bore = 20e-3, outer_diameter = 52e-3, width = 15e-3,
               n_balls = 9, ball_diameter = 8.0e-3, pitch_diameter = 36e-3},
-  -- the seed's gear-shaft bearings (Table 3)
+  -- the reference paper's gear-shaft bearings (Table 3)
   ["6207"] = {bore = 35e-3, outer_diameter = 72e-3, width = 17e-3,
               n_balls = 9, ball_diameter = 9.2e-3, pitch_diameter = 53.5e-3},
   -- the bearing of the most used public bearing-fault test rigs

@@ -27,10 +27,11 @@ from .model import Channel, Dof, Element, Model, Modes, Param, Result, StaticPoi
 MAX_JOBS = 4096
 
 __version__: str = _core.VERSION
-#: True when the engine has the dataset API (hertz.sweep works)
-HAS_DATASET: bool = bool(_core.HAS_DATASET)
-#: True when the engine has the linear analysis (Model.static, Model.modes)
-HAS_LINEAR: bool = bool(_core.HAS_LINEAR)
+#: Always True: every build has the dataset API (hertz.sweep).  Kept for scripts that test it.
+HAS_DATASET: bool = True
+#: Always True: every build has the linear analysis (Model.static, Model.modes).  Kept for
+#: scripts that test it.
+HAS_LINEAR: bool = True
 
 
 def _signal(fn: str, x) -> np.ndarray:
@@ -108,6 +109,15 @@ def open_dataset(path):
     return _dataset.open_dataset(check_path("open_dataset", "path", path))
 
 
+def solvers():
+    """The engine's integrators, in the order of its table: a list of dicts with ``name`` (what
+    ``Model.run(solver=...)``, ``hertz run --solver`` and a sweep's ``solver`` take), ``label``
+    (the method, as the sidecar's ``solver.method`` names it) and the flags ``constraints``
+    (integrates models with algebraic constraints), ``implicit`` and ``linsol`` (takes a
+    ``linsol`` choice)."""
+    return _core.solvers()
+
+
 def element_types():
     """[(name, doc)] of the element types the engine knows."""
     return _core.element_types()
@@ -115,5 +125,5 @@ def element_types():
 
 __all__ = ["Model", "Result", "Param", "Dof", "Channel", "Element", "HertzError", "ModelError",
            "ModelTypeError", "SolverError", "HertzIOError", "sweep", "merge", "open_dataset", "Dataset", "Case", "spectrum",
-           "envelope_spectrum", "element_types", "Modes", "StaticPoint", "HAS_DATASET", "HAS_LINEAR",
+           "envelope_spectrum", "element_types", "solvers", "Modes", "StaticPoint", "HAS_DATASET", "HAS_LINEAR",
            "__version__"]

@@ -52,8 +52,6 @@ def sweep(spec: Union[PathLike, Mapping[str, Any]], out: PathLike, jobs: Optiona
     (``.report`` holds the counts of this call); with dry_run, nothing is written and the report is
     returned.
     """
-    if not _core.HAS_DATASET:
-        raise NotImplementedError("this build of hertz has no dataset engine (hz_dataset_run)")
     cb: Optional[ProgressFn] = _Bar() if progress is True else (progress or None)
     si, sn = shard if shard is not None else (0, 1)
     kw: Dict[str, Any] = dict(jobs=int(jobs or 0), progress=cb, dry_run=bool(dry_run),
@@ -77,8 +75,6 @@ def merge(out: PathLike) -> Dataset:
     """Write manifest.csv (and timings.csv) of a dataset folder whose cases ran in shards
     (``sweep(..., shard=(i, n))`` or ``hertz sweep --shard i/n``), as ``hertz sweep --merge``
     does; raises :class:`hertz.ModelError` naming the first case that has not run yet."""
-    if not _core.HAS_DATASET:
-        raise NotImplementedError("this build of hertz has no dataset engine (hz_dataset_merge)")
     _core.merge(os.fspath(out))
     return open_dataset(out)
 

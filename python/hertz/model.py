@@ -233,8 +233,9 @@ class Model:
 
         t_end:    recorded duration, s          settle:  simulated before recording, s
         fs:       sample rate, Hz               channels: names to keep (default: all)
-        rtol:     relative tolerance            solver:  "cvode", "ida" or "erk"
-        linsol:   "klu", "dense" or "klu-full"  atol:    {kind: value}, kinds as --atol
+        rtol:     relative tolerance            solver:  an integrator, as hertz.solvers() lists
+        linsol:   "klu", "dense", "klu-full"    atol:    {kind: value}, kinds as --atol
+                  or "lapack"
         max_steps: per output interval          fd_jacobian: finite-difference Jacobian (dense)
 
         With the same settings the samples are bit-identical to ``hertz run``.  The GIL is released

@@ -33,10 +33,8 @@
 #include "hertz_analysis.h"
 #include "hertz_io.h"
 #include "hertz_linear.h"
-#include "hertz_sweep.h"
-#if HZ_HAS_DATASET
 #include "hertz_dataset.h"
-#endif
+#include "hertz_sweep.h"
 
 static PyObject* HertzError;   /* base class */
 static PyObject* ModelError;   /* the model, a parameter or an option is wrong (HZ_ERR_INPUT) */
@@ -440,16 +438,10 @@ static void Run_dealloc(RunObject* self) {
   Py_TYPE(self)->tp_free((PyObject*)self);
 }
 
-static int parse_solver(const char* s, hz_solver* out) {
-  if (strcmp(s, "cvode") == 0) return *out = HZ_CVODE, 0;
-  if (strcmp(s, "ida") == 0) return *out = HZ_IDA, 0;
-  if (strcmp(s, "erk") == 0) return *out = HZ_ERK, 0;
-  return -1;
-}
-
-static PyObject* option_error(const char* fmt, const char* v) {
+/* "solver must be cvode, ida or erk, got 'x'": the names from the engine's tables */
+static PyObject* option_error(const char* what, const char* names, const char* v) {
   hz_error e = {HZ_ERR_INPUT, ""};
-  snprintf(e.msg, sizeof e.msg, fmt, v);
+  snprintf(e.msg, sizeof e.msg, "%s must be %s, got '%s'", what, names, v);
   return raise_hz(&e, NULL);
 }
 
@@ -478,10 +470,10 @@ static PyObject* Model_run(ModelObject* self, PyObject* args, PyObject* kw) {
   if (!isnan(settle)) o.settle = settle;
   if (!isnan(fs)) o.fs = fs;
   if (max_steps > 0) o.max_steps = max_steps;
-  if (solver && parse_solver(solver, &o.solver))
-    return option_error("solver must be cvode, ida or erk, got '%s'", solver);
-  if (linsol && hz_linsol_parse(linsol, &o.linsol))
-    return option_error("linsol must be klu, dense or klu-full, got '%s'", linsol);
+  if (solver && hz_solver_from_name(solver, &o.solver))
+    return option_error("solver", hz_solver_names(), solver);
+  if (linsol && hz_linsol_from_name(linsol, &o.linsol))
+    return option_error("linsol", hz_linsol_names(), linsol);
   o.fd_jacobian = fd;
   if (atol != Py_None) { /* a sequence of HZ_NKIND numbers, <= 0 for the default */
     PyObject* seq = PySequence_Fast(atol, "atol must be a sequence");
@@ -925,7 +917,6 @@ static PyObject* py_envelope_spectrum(PyObject* mod, PyObject* args) {
 /* ---- sweeps (hertz_dataset.h) ------------------------------------------------------------------
  */
 
-#if HZ_HAS_DATASET
 typedef struct sweep_job {
   hz_sweep sw;
   hz_dataset_options o;
@@ -960,7 +951,6 @@ static void do_sweep(void* p) {
   sweep_job* j = p;
   j->rc = hz_dataset_run(&j->sw, &j->o, &j->rep, &j->err);
 }
-#endif
 
 /* sweep(out, path=None, text=None, name=None, base_dir=None, jobs=0, progress=None, dry_run=False,
  *       shard=(0, 1)) -> report dict */
@@ -977,7 +967,6 @@ static PyObject* py_sweep(PyObject* mod, PyObject* args, PyObject* kw) {
                                    &outobj, PyUnicode_FSConverter, &pathobj, &text, &name, &base,
                                    &jobs, &progress, &dry, &si, &sn))
     return NULL;
-#if HZ_HAS_DATASET
   sweep_job* j = calloc(1, sizeof *j);
   if (!j) return Py_XDECREF(outobj), Py_XDECREF(pathobj), PyErr_NoMemory();
   int rc =
@@ -1030,21 +1019,30 @@ static PyObject* py_sweep(PyObject* mod, PyObject* args, PyObject* kw) {
   free(j);
   Py_XDECREF(outobj), Py_XDECREF(pathobj);
   return res;
-#else
-  (void)text, (void)name, (void)base, (void)jobs, (void)dry, (void)si, (void)sn, (void)progress;
-  Py_XDECREF(outobj), Py_XDECREF(pathobj);
-  PyErr_SetString(
-      PyExc_NotImplementedError,
-      "this build of hertz has no dataset engine (hz_dataset_run): hertz.sweep is unavailable");
-  return NULL;
-#endif
+}
+
+/* solvers(): the engine's integrator table, in its order */
+static PyObject* py_solvers(PyObject* mod, PyObject* noargs) {
+  (void)mod, (void)noargs;
+  int n = hz_solver_count();
+  PyObject* list = PyList_New(n);
+  for (int i = 0; list && i < n; i++) {
+    unsigned f = hz_solver_flags((hz_solver)i);
+    PyObject* d = Py_BuildValue("{s:s,s:s,s:O,s:O,s:O}", "name", hz_solver_name((hz_solver)i),
+                                "label", hz_solver_label((hz_solver)i), "constraints",
+                                (f & HZ_SOLVER_CONSTRAINTS) ? Py_True : Py_False, "implicit",
+                                (f & HZ_SOLVER_IMPLICIT) ? Py_True : Py_False, "linsol",
+                                (f & HZ_SOLVER_LINSOL) ? Py_True : Py_False);
+    if (!d) return Py_DECREF(list), NULL;
+    PyList_SET_ITEM(list, i, d);
+  }
+  return list;
 }
 
 /* merge(out): manifest.csv of a folder whose cases ran in shards */
 static PyObject* py_merge(PyObject* mod, PyObject* args) {
   PyObject* outobj;
   if (!PyArg_ParseTuple(args, "O&", PyUnicode_FSConverter, &outobj)) return NULL;
-#if HZ_HAS_DATASET
   hz_error err = {0};
   int rc;
   PyThreadState* ts = PyEval_SaveThread();
@@ -1053,13 +1051,6 @@ static PyObject* py_merge(PyObject* mod, PyObject* args) {
   PyObject* res = rc ? raise_hz(&err, NULL) : Py_NewRef(Py_None);
   Py_DECREF(outobj);
   return res;
-#else
-  Py_DECREF(outobj);
-  PyErr_SetString(
-      PyExc_NotImplementedError,
-      "this build of hertz has no dataset engine (hz_dataset_merge): hertz.merge is unavailable");
-  return NULL;
-#endif
 }
 
 static PyObject* py_types(PyObject* mod, PyObject* unused) {
@@ -1081,6 +1072,7 @@ static PyMethodDef module_methods[] = {
      "dry_run=False, "
      "shard_index=0, shard_count=1) -> report"},
     {"merge", py_merge, METH_VARARGS, "merge(out): manifest.csv of a folder run in shards"},
+    {"solvers", py_solvers, METH_NOARGS, "[{name, label, constraints, implicit, linsol}]"},
     {"element_types", py_types, METH_NOARGS, "[(name, doc)] of the registered element types"},
     {NULL}};
 
@@ -1126,7 +1118,9 @@ PyMODINIT_FUNC PyInit__core(void) {
   Py_XDECREF(b2);
   Py_XDECREF(b3);
   if (!ModelError || !SolverError || !HertzIOError) return Py_DECREF(m), NULL;
-  PyModule_AddIntConstant(m, "HAS_DATASET", HZ_HAS_DATASET);
+  /* every build has the dataset engine and the linear analyses; the names stay for scripts that
+   * test them */
+  PyModule_AddIntConstant(m, "HAS_DATASET", 1);
   PyModule_AddIntConstant(m, "HAS_LINEAR", 1);
   PyModule_AddStringConstant(m, "VERSION", HZ_VERSION);
   /* the thread importing the module is normally the main one; ask threading to be sure */

@@ -47,7 +47,7 @@ def test_channel_subset():
 
 @pytest.mark.parametrize("kw,exc,msg", [
     ({"solver": "rk4"}, hertz.ModelError, "solver must be cvode, ida or erk, got 'rk4'"),
-    ({"linsol": "lu"}, hertz.ModelError, "linsol must be klu, dense or klu-full, got 'lu'"),
+    ({"linsol": "lu"}, hertz.ModelError, "linsol must be klu, dense, klu-full or lapack, got 'lu'"),
     ({"rtol": 0}, hertz.ModelError, "rtol must be in (0, 1), got 0"),
     ({"rtol": 2}, hertz.ModelError, "rtol must be in (0, 1), got 2"),
     ({"t_end": -1}, hertz.ModelError,
