@@ -267,8 +267,10 @@ class Model:
             if v is not None:
                 check_str(fn, k, v)  # the engine checks the name
         kw: Dict[str, Any] = dict(solver=solver, linsol=linsol, atol=at, channels=sel,
-                                  max_steps=-1 if max_steps is None else check_int(fn, "max_steps", max_steps,
-                                                                                   1, MAX_STEPS),
+                                  # a whole number that fits the engine's count; its bound (>= 1)
+                                  # is the engine's (hz_options_check)
+                                  max_steps=None if max_steps is None else check_int(fn, "max_steps", max_steps,
+                                                                                     None, MAX_STEPS),
                                   fd_jacobian=check_bool(fn, "fd_jacobian", fd_jacobian))
         for k, v in (("t_end", t_end), ("settle", settle), ("fs", fs), ("rtol", rtol)):
             # finite here; the ranges and the sample limit are the engine's (hz_options_check)

@@ -446,19 +446,19 @@ static PyObject* option_error(const char* what, const char* names, const char* v
 }
 
 /* Model.run(t_end, settle, fs, rtol, solver, linsol, max_steps, atol, channels, fd_jacobian):
- * NaN (and None, max_steps <= 0) means the default, as an absent flag does for the CLI; other
- * values are checked by hz_run with its messages. */
+ * NaN (and None) means the default, as an absent flag does for the CLI; other values are
+ * checked by hz_options_check, the engine's bounds with its messages. */
 static PyObject* Model_run(ModelObject* self, PyObject* args, PyObject* kw) {
   static char* kwlist[] = {"t_end",     "settle", "fs",       "rtol",        "solver", "linsol",
                            "max_steps", "atol",   "channels", "fd_jacobian", NULL};
   double t_end = NAN, settle = NAN, fs = NAN, rtol = NAN; /* NaN: the default */
   const char* solver = NULL;
   const char* linsol = NULL;
-  long max_steps = -1;
+  PyObject* max_steps = Py_None;
   PyObject* atol = Py_None;
   PyObject* channels = Py_None;
   int fd = 0;
-  if (!PyArg_ParseTupleAndKeywords(args, kw, "|ddddzzlOOp", kwlist, &t_end, &settle, &fs, &rtol,
+  if (!PyArg_ParseTupleAndKeywords(args, kw, "|ddddzzOOOp", kwlist, &t_end, &settle, &fs, &rtol,
                                    &solver, &linsol, &max_steps, &atol, &channels, &fd))
     return NULL;
   if (!model_ready(self)) return NULL;
@@ -469,7 +469,11 @@ static PyObject* Model_run(ModelObject* self, PyObject* args, PyObject* kw) {
   if (!isnan(t_end)) o.t_end = t_end;
   if (!isnan(settle)) o.settle = settle;
   if (!isnan(fs)) o.fs = fs;
-  if (max_steps > 0) o.max_steps = max_steps;
+  if (max_steps != Py_None) { /* a whole number (the Python layer checked its type) */
+    long v = PyLong_AsLong(max_steps);
+    if (v == -1 && PyErr_Occurred()) return NULL;
+    o.max_steps = v;
+  }
   if (solver && hz_solver_from_name(solver, &o.solver))
     return option_error("solver", hz_solver_names(), solver);
   if (linsol && hz_linsol_from_name(linsol, &o.linsol))
