@@ -233,8 +233,9 @@ class Model:
 
         t_end:    recorded duration, s          settle:  simulated before recording, s
         fs:       sample rate, Hz               channels: names to keep (default: all)
-        rtol:     relative tolerance            solver:  "cvode", "ida" or "erk"
-        linsol:   "klu", "dense" or "klu-full"  atol:    {kind: value}, kinds as --atol
+        rtol:     relative tolerance            solver:  an integrator, as hertz.solvers() lists
+        linsol:   "klu", "dense", "klu-full"    atol:    {kind: value}, kinds as --atol
+                  or "lapack"
         max_steps: per output interval          fd_jacobian: finite-difference Jacobian (dense)
 
         With the same settings the samples are bit-identical to ``hertz run``.  The GIL is released
@@ -266,8 +267,10 @@ class Model:
             if v is not None:
                 check_str(fn, k, v)  # the engine checks the name
         kw: Dict[str, Any] = dict(solver=solver, linsol=linsol, atol=at, channels=sel,
-                                  max_steps=-1 if max_steps is None else check_int(fn, "max_steps", max_steps,
-                                                                                   1, MAX_STEPS),
+                                  # a whole number that fits the engine's count; its bound (>= 1)
+                                  # is the engine's (hz_options_check)
+                                  max_steps=None if max_steps is None else check_int(fn, "max_steps", max_steps,
+                                                                                     None, MAX_STEPS),
                                   fd_jacobian=check_bool(fn, "fd_jacobian", fd_jacobian))
         for k, v in (("t_end", t_end), ("settle", settle), ("fs", fs), ("rtol", rtol)):
             # finite here; the ranges and the sample limit are the engine's (hz_options_check)
