@@ -13,14 +13,14 @@
  * K comes from the geometry (Harris: ellipticity from the curvature difference via complete
  * elliptic integrals; or Hamrock-Brewe closed forms), inner and outer contacts in series (3.1);
  * or it is given.  C is a linearised contact damping, C = 2 zeta sqrt(m_ball k_lin) with
- * k_lin = 1.5 K sqrt(delta0) — the seed's C = 2 zeta m K has no consistent units (3.3).
+ * k_lin = 1.5 K sqrt(delta0) — the reference paper's C = 2 zeta m K has no consistent units (3.3).
  *
  * Defects (3.4): a pit of width Wd and depth H on the outer race (fixed at its angle), the inner
  * race (at its angle + theta_s), or one ball (meets the outer race when its spin angle points
  * outward and the inner race half a turn later: 2 x BSF).  While a ball is over the pit its
  * deflection drops by Delta = min(H, rb - sqrt(rb^2 - (Wd/2)^2)), optionally corrected for the
  * race curvature (the chord's sagitta: about -18 % on the outer race, +28 % on the inner, for a
- * 6304).  Profiles: `rect`, the seed's step; `halfsine`, Delta cos(pi s / 2h) across the pit,
+ * 6304).  Profiles: `rect`, the reference paper's step; `halfsine`, Delta cos(pi s / 2h) across the pit,
  * continuous and kinder to an implicit integrator.
  *
  * Slip (physics.md 12.1): with `slip` > 0 the cage angle is omega_c/omega_s (theta_s + psi(theta_s))

@@ -27,7 +27,7 @@
  * their own stiffness phase (k_cw(thp) = k_ccw(phase2 - thp)) and spalls; with backlash the more
  * compressed flank touches, without it the contact is one-sided on `loaded_flank`.  A `carrier`
  * turns the centre line (9.3).  Optional: the Lagrangian term -1/2 K'(thp) delta^2
- * on the pinion's rotation (Oh, Grosh & Barber 2005), off by default like the seed.
+ * on the pinion's rotation (Oh, Grosh & Barber 2005), off by default like the reference paper.
  *
  * Tooth numbering: at thp = 0 pinion tooth 1 enters contact at its root with gear tooth 1; teeth
  * of both gears are numbered in the order they come into mesh.
@@ -58,7 +58,7 @@ static const hze_param spall_fields[S_NFIELD] = {
     [S_START] = {"start", HZE_REAL, "m", -1, -1, HUGE_VAL, 0, NULL,
                  "involute arc length from the base circle where it begins (-1: centred on the pitch point)", NULL, 0},
     [S_SECTION] = {"section", HZE_ENUM, "", 0, 0, 0, 0, "exact|seed",
-                   "reduced section: exact (with offset terms) or the seed's Eqs. 43-45", NULL, 0},
+                   "reduced section: exact (with offset terms) or the reference paper's Eqs. 43-45", NULL, 0},
     [S_FLANK] = {"flank", HZE_ENUM, "", 0, 0, 0, 0, "ccw|cw",
                  "tooth face: ccw (loaded when the driver turns counter-clockwise) or cw", NULL, 0},
 };

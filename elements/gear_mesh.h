@@ -18,7 +18,7 @@ typedef struct hzg_tooth {
  * arc lengths s0 and s1 from the base circle. */
 typedef struct hzg_spall {
   double ws, h, s0, s1;
-  int exact; /* 1: exact reduced section; 0: the seed's (no offset terms) */
+  int exact; /* 1: exact reduced section; 0: the reference paper's (no offset terms) */
 } hzg_spall;
 
 typedef struct hzg_compliance {

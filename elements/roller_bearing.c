@@ -59,8 +59,9 @@ static const hze_param defect_fields[D_NFIELD] = {
     [HZB_PIT_ANGLE] = {"angle", HZE_REAL, "rad", 0, -HUGE_VAL, HUGE_VAL, 0, NULL,
                  "centre: outer race, fixed; inner race, at t = 0 (turns with the shaft); roller, "
                  "spin phase", NULL, 0},
-    [HZB_PIT_PROFILE] = {"profile", HZE_ENUM, "", 0, 0, 0, 0, "rect|halfsine|step",
-                   "drop across the pit: step with C1 edges, half-sine, or the exact step", NULL, 0},
+    [HZB_PIT_PROFILE] = {"profile", HZE_ENUM, "", 0, 0, 0, 0, "rect|halfsine|step|edge",
+                   "drop across the pit: step with C1 edges, half-sine, the exact step, or edge (a "
+                   "gradual entry, re-stressed at the exit edge)", NULL, 0},
     [D_ROLLER] = {"roller", HZE_INT, "", 1, 1, 1000, 0, NULL,
                   "which roller (roller defects), 1-based", NULL, 0},
     [D_LENGTH] = {"length", HZE_REAL, "m", 0, 0, HUGE_VAL, 0, NULL,

@@ -164,7 +164,7 @@ static inline int hzb_pit_depth(const hzb_pit* p, double x, double rate, double*
     return 1;
   }
   if (fabs(x) > p->half) return 0;
-  if (p->profile == HZB_PROFILE_STEP) { /* the seed's true step, for comparison */
+  if (p->profile == HZB_PROFILE_STEP) { /* the reference paper's true step, for comparison */
     *h = p->drop;
     *dh = 0.0;
   } else if (p->profile == HZB_PROFILE_EDGE) {

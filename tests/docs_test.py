@@ -208,12 +208,20 @@ for model in models:
         if not m:
             continue
         name = ln.split()[0]
+        # each choice alone, and where the model has them, beside a defect on a roller bearing
+        # (a choice the roller element does not take is a choice that does not mean what it says)
+        contexts = [[]]
+        if re.search(r"^defect\s.*\|outer\|", out, re.M) and re.search(r"^bearing_type\s.*roller", out, re.M) \
+                and name not in ("defect", "bearing_type", "bearing", "preset"):
+            contexts.append(["--set", "defect=outer", "--set", "bearing_type=roller"])
         for value in m.group(1).split("|"):
-            rc, fout, ferr = hertz("freqs", model, "--set", f"{name}={value}")
-            tried += 1
-            noise = [x for x in ferr.splitlines() if "warning" in x or "error" in x]
-            if rc != 0 or noise:
-                bad(f"{model} --set {name}={value}: status {rc}: {' / '.join(noise)[:300]}")
+            for ctx in contexts:
+                rc, fout, ferr = hertz("freqs", model, "--set", f"{name}={value}", *ctx)
+                tried += 1
+                noise = [x for x in ferr.splitlines() if "warning" in x or "error" in x]
+                if rc != 0 or noise:
+                    bad(f"{model} --set {name}={value} {' '.join(ctx)}: status {rc}: "
+                        f"{' / '.join(noise)[:300]}")
 if tried < 60:
     bad(f"only {tried} listed choices found in the shipped models")
 ok(f"{tried} listed choices of the shipped models compile with no warning")
