@@ -96,6 +96,22 @@ def _check(x: np.ndarray, fs: float, fr: float, name: str) -> None:
         raise ValueError("%s: bad shaft frequency %r Hz (give fr=)" % (name, fr))
 
 
+def _size_checked(path: str) -> str:
+    """The path, once its file is known to fit the data limit the engine's readers use
+    (HERTZ_MAX_DATA_MB, default 4096): a record from a stranger is read whole into memory."""
+    try:
+        limit_mb = int(os.environ.get("HERTZ_MAX_DATA_MB", "4096"))
+    except ValueError:
+        limit_mb = 4096
+    if limit_mb <= 0:
+        limit_mb = 4096
+    size = os.path.getsize(path)
+    if size > limit_mb * 1024 * 1024:
+        raise ValueError("%s: %d bytes, above the data limit of %d MiB (raise it with "
+                         "HERTZ_MAX_DATA_MB)" % (path, size, limit_mb))
+    return path
+
+
 def _sidecar(path: str) -> Dict:
     from ._yaml import load_yaml
 
@@ -104,7 +120,7 @@ def _sidecar(path: str) -> Dict:
         side = os.path.splitext(path)[0] + ".yaml"
     if not os.path.exists(side):
         raise FileNotFoundError("%s: no YAML sidecar (%s.yaml) next to it" % (path, path))
-    with open(side, encoding="utf-8") as f:
+    with open(_size_checked(side), encoding="utf-8") as f:
         return load_yaml(f.read())
 
 
@@ -122,7 +138,7 @@ def load(path: str, channel: str = "sensor", fs: Optional[float] = None, fr: Opt
     """Reads one record.  .mat: the MFPT `bearing` struct (gs in g, sr, rate, load) or, with `fs`
     and `fr`, the longest vector in the file (`scale` to g, default 1).  .csv / .npy: a hertz
     output and its sidecar; `channel` in m/s^2 (`scale` default 1/g)."""
-    p = os.fspath(path)
+    p = _size_checked(os.fspath(path))
     ext = os.path.splitext(p)[1].lower()
     name = os.path.basename(p)
     info: Dict[str, object] = {}

@@ -170,3 +170,12 @@ def test_mfpt_recordings_and_twins(cli, tmp_path):
         line = "BPFO_ratio" if label == "outer" else "BPFI_ratio"
         for k in ("rms_g", line):
             assert 0.5 <= sim[k] / meas[k] <= 2.0, (label, k, sim[k], meas[k])
+
+
+def test_load_refuses_a_file_above_the_data_limit(tmp_path, monkeypatch):
+    # a record from a stranger is read whole: its size is checked first, against the engine's limit
+    p = tmp_path / "big.npy"
+    np.save(p, np.zeros((200000, 2)))  # 3.2 MB
+    monkeypatch.setenv("HERTZ_MAX_DATA_MB", "1")
+    with pytest.raises(ValueError, match=r"above the data limit of 1 MiB \(raise it with HERTZ_MAX_DATA_MB\)"):
+        realism.load(str(p))
